@@ -1,0 +1,120 @@
+#pragma once
+/// @file quality.h
+/// The Ferrari-Canny quality of a point set, computed by QuickHull or Partial QuickHull (PQH).
+///
+/// Sign convention (DESIGN.md): origin strictly inside conv(P): +distance to the boundary;
+/// outside: -(Euclidean distance from the origin to conv(P)); on the boundary, or conv(P) flat
+/// while containing the origin: 0 and not force closure.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pqh/points.h"
+#include "pqh/status.h"
+
+namespace pqh {
+
+/// Which expansion policy the engine uses (DESIGN.md, "Algorithms").
+enum class Algorithm {
+  quickhull,  ///< the full hull, furthest-point expansion (the paper's baseline)
+  pqh,        ///< Algorithm 1 as printed: brute-force scan for the facet nearest the origin
+  pqh_heap,   ///< Algorithm 1 with a priority queue on offset (the paper's future work, Sec. IV-B)
+  qhull,      ///< the real qhull peer: run by qhull_quality() in tools/peer, not by quality()
+};
+
+/// "quickhull", "pqh", "pqh-heap" or "qhull".
+std::string_view to_string(Algorithm algorithm);
+/// Parses the DESIGN.md algorithm names. @return false for any other text.
+bool parse_algorithm(std::string_view name, Algorithm& algorithm);
+
+/// Tolerances and caps. Every field has a default and the reason for it.
+struct Options {
+  /// c in the rounding bound eps = c * d * u * s (u = 2^-53, s = max |p_ij|), qhull's qh_distround
+  /// in spirit: a distance computed from a hyperplane through d points carries about d rounding
+  /// errors of size u*s each; the factor covers the normal's own error. Points within eps of a
+  /// hyperplane count as coplanar, never outside.
+  double rounding_factor{64.0};
+  /// Safety cap on expansions per run: a hull of n points in d <= 8 needs at most n expansions,
+  /// so the cap is iteration_factor * n + 1000; reaching it returns Status::iteration_limit.
+  std::int64_t iteration_factor{4};
+  /// Keep the final (partial) hull's facets in Result::hull, for check_hull() and tests.
+  bool keep_hull{false};
+};
+
+/// One facet of a (partial) hull: its d vertices (input indices) and oriented hyperplane
+/// normal . x = offset, with unit outward normal, so offset is the signed distance of the origin
+/// (positive when the origin is on the inner side: the paper's o(P(F), 0), Definition 3).
+struct Facet {
+  std::vector<std::int32_t> vertices;
+  Eigen::VectorXd normal;
+  double offset{0.0};
+};
+
+/// Effort counters (the paper's two measures first).
+struct Stats {
+  std::int64_t points_added{0};         ///< points that became hull vertices, initial simplex included
+  std::int64_t hyperplanes_created{0};  ///< facets created, initial simplex included
+  std::int64_t distance_tests{0};       ///< point-to-hyperplane distance evaluations
+  std::int64_t iterations{0};           ///< expansions
+  bool terminated_early{false};         ///< PQH stopped by Lemma 2 before the hull was complete
+  double seconds{0.0};                  ///< compute time, excluding I/O
+};
+
+/// The result of quality(). A plain value.
+struct Result {
+  Status status{Status::ok};
+  std::string message;            ///< why, when status != ok
+  Algorithm algorithm{Algorithm::pqh};
+  int dimension{0};
+  std::int64_t points{0};
+
+  double quality{0.0};            ///< signed, per the convention above
+  bool force_closure{false};      ///< origin strictly inside a full-dimensional hull
+  double error_bound{0.0};        ///< the core's own bound on |quality - exact quality|
+  /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2).
+  std::vector<std::int32_t> nearest_facet;
+  Eigen::VectorXd nearest_normal;  ///< that facet's unit outward normal
+  double nearest_offset{0.0};      ///< its offset (== quality when inside)
+  /// Outside: the min-norm point x* = sum witness_weights[i] * p[witness_indices[i]].
+  std::vector<std::int32_t> witness_indices;
+  std::vector<double> witness_weights;
+  /// The paper's Definition 4 distance: min over facets visible from the origin of the facet
+  /// offset |o(F, 0)| (nearest vertex when the projection misses the facet); equals |quality| inside.
+  double definition4_distance{0.0};
+  Stats stats;
+  std::vector<Facet> hull;        ///< filled when Options::keep_hull
+};
+
+/// A read-only view of the partial hull under construction, handed to an Observer.
+class PartialHull {
+ public:
+  virtual ~PartialHull() = default;
+  [[nodiscard]] virtual const Points& points() const = 0;
+  /// The live facets of the current partial hull.
+  [[nodiscard]] virtual std::vector<Facet> facets() const = 0;
+};
+
+/// Callbacks into a run, for fuzzers and tests that check the lemmas while the run is under way.
+/// Default implementations do nothing; an absent observer costs nothing.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  /// Lemma 1 (Sec. IV-B): every facet of the partial hull has a positive offset from the origin.
+  virtual void on_lemma1_switch(const PartialHull& /*hull*/) {}
+  /// An expansion of `facet` to the apex point `apex` (input index) is about to happen.
+  virtual void on_expand(const PartialHull& /*hull*/, const Facet& /*facet*/, std::int32_t /*apex*/) {}
+  /// The run ends; `nearest` is the Lemma 2 stopping facet (or the nearest facet of the full hull).
+  virtual void on_terminate(const PartialHull& /*hull*/, const Facet* /*nearest*/) {}
+};
+
+/// Computes the quality of conv(points).
+/// @param points d x n, 2 <= d <= 8, n >= 1, every coordinate finite.
+/// @return status ok; invalid_input (bad matrix); not_full_dimensional (affine rank < d; quality 0 when
+///         the origin lies in the flat hull, else -distance); iteration_limit; numerical_failure.
+/// @pre none: never throws or aborts on input.
+Result quality(const Points& points, Algorithm algorithm, const Options& options = {},
+               Observer* observer = nullptr);
+
+}  // namespace pqh

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(pqh_consumer LANGUAGES CXX)
+find_package(pqh REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pqh::core pqh::oracle)

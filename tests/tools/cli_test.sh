@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Runs the pqh binary on good and bad inputs: bad input exits 2 with one line on stderr naming why.
+set -euo pipefail
+pqh=${1:?usage: cli_test.sh PATH_TO_PQH}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_bad NAME EXPECTED_SUBSTRING -- ARGS... (stdin from $work/in)
+expect_bad() {
+  local name=$1 needle=$2
+  shift 3
+  local code=0
+  "$pqh" "$@" <"$work/in" >"$work/out" 2>"$work/err" || code=$?
+  local lines
+  lines=$(wc -l <"$work/err")
+  if [ "$code" -ne 2 ]; then fail "$name: exit $code, expected 2"; return; fi
+  if [ "$lines" -ne 1 ]; then fail "$name: $lines lines on stderr, expected 1: $(cat "$work/err")"; return; fi
+  if ! grep -qF -- "$needle" "$work/err"; then fail "$name: stderr '$(cat "$work/err")' lacks '$needle'"; return; fi
+  if [ -s "$work/out" ]; then fail "$name: wrote to stdout on bad input"; return; fi
+  passes=$((passes + 1))
+}
+
+bad_points() { # NAME NEEDLE TEXT: the text as a points file on stdin, for every subcommand that reads one
+  printf '%b' "$3" >"$work/in"
+  for command in quality exact check; do
+    expect_bad "$1 ($command)" "$2" -- "$command" -
+  done
+}
+
+bad_points empty "empty input" ""
+bad_points garbage "dimension 'hello'" "hello world\n"
+bad_points dimension "dimension 12 is outside 2..8" "12\n1\n1 2 3 4 5 6 7 8 9 10 11 12\n"
+bad_points count "point count 'x'" "3\nx\n"
+bad_points few "fewer points than the count: expected 3, found 1" "2\n3\n1 2\n"
+bad_points more "more points than the count 1" "2\n1\n1 2\n3 4\n"
+bad_points coordinates "point 0 has 3 coordinates, expected 2" "2\n1\n1 2 3\n"
+bad_points nan "NaN is not allowed" "2\n1\nnan 2\n"
+bad_points inf "Inf is not allowed" "2\n1\n1 inf\n"
+bad_points overflow "overflows a double" "2\n1\n1 1e999\n"
+bad_points absurd "exceeds the limit" "6\n999999999999\n1 2 3 4 5 6\n"
+bad_points binary "is not a number" "2\n1\n\x01\x02 \xff\n"
+bad_points json-garbage "not valid JSON" "{not json"
+bad_points zero-normal "contacts[0].normal: zero normal" '{"contacts":[{"position":[0,0,0],"normal":[0,0,0]}]}'
+bad_points mu "friction: mu must be finite and >= 0" '{"contacts":[{"position":[0,0,0],"normal":[0,0,1]}],"friction":-1}'
+bad_points k "edges: k must be >= 3" '{"contacts":[{"position":[0,0,0],"normal":[0,0,1]}],"edges":2}'
+
+: >"$work/in"
+expect_bad missing-file "cannot open file" -- quality "$work/does-not-exist"
+expect_bad unknown-command "pqh --help" -- frobnicate
+expect_bad bad-object "--object" -- grasp --object torus
+expect_bad bad-edges "--edges" -- grasp --edges 2
+expect_bad minkowski-cap "more than the limit of 4194304" -- grasp --contacts 8 --edges 8 --wrench-set minkowski
+
+# pqh grasp prints 4 x 32 six-dimensional wrenches that qconvex accepts.
+"$pqh" grasp --object bar --contacts 4 --edges 32 --friction 0.5 --seed 1 >"$work/grasp.txt"
+if [ "$(sed -n 1p "$work/grasp.txt" | cut -d' ' -f1)" != 6 ]; then fail "grasp: dimension line"; else passes=$((passes + 1)); fi
+if [ "$(sed -n 2p "$work/grasp.txt")" != 128 ]; then fail "grasp: count line"; else passes=$((passes + 1)); fi
+if [ "$(tail -n +3 "$work/grasp.txt" | awk 'NF == 6' | wc -l)" != 128 ]; then fail "grasp: 128 rows of 6"; else passes=$((passes + 1)); fi
+if command -v qconvex >/dev/null; then
+  if qconvex s <"$work/grasp.txt" >/dev/null 2>"$work/qerr"; then passes=$((passes + 1)); else fail "qconvex rejects pqh grasp output: $(head -1 "$work/qerr")"; fi
+fi
+# Same seed, same bytes; another seed, other bytes.
+"$pqh" grasp --object bar --contacts 4 --edges 32 --friction 0.5 --seed 1 | cmp -s - "$work/grasp.txt" && passes=$((passes + 1)) || fail "grasp: not deterministic"
+"$pqh" grasp --object bar --contacts 4 --edges 32 --friction 0.5 --seed 2 | cmp -s - "$work/grasp.txt" && fail "grasp: seed ignored" || passes=$((passes + 1))
+# --help exits 0 for every subcommand.
+for command in quality exact check grasp bench; do
+  "$pqh" "$command" --help >/dev/null 2>&1 && passes=$((passes + 1)) || fail "$command --help"
+done
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
