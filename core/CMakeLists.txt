@@ -1,11 +1,8 @@
 # pqh::core: the floating-point library (Eigen only).
-add_library(pqh_core
-  src/status.cpp
-  src/points.cpp
-  src/wrench.cpp
-  src/objects.cpp
-  src/algorithm.cpp
-)
+# Every .cpp under src/ (one folder level deep) belongs to the core; CONFIGURE_DEPENDS re-globs
+# when a file is added, so a new source needs no edit here.
+file(GLOB PQH_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp)
+add_library(pqh_core ${PQH_CORE_SOURCES})
 add_library(pqh::core ALIAS pqh_core)
 set_target_properties(pqh_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pqh_core)
 target_include_directories(pqh_core PUBLIC

@@ -1,4 +1,5 @@
 # GoogleTest unit tests mirroring core/, oracle/ and tools/, RapidCheck properties, corpus replay.
+# tests/core and tests/oracle need no CMakeLists of their own: see pqh_add_tests_in below.
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
@@ -12,8 +13,19 @@ function(pqh_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(oracle)
+# pqh_add_tests_in(folder LIBS ...): every *_test.cpp in a folder becomes one test executable named
+# <folder>_<file>, so a new test file needs no edit here.
+function(pqh_add_tests_in folder)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(source ${sources})
+    get_filename_component(stem ${source} NAME_WE)
+    pqh_add_test(${folder}_${stem} ${source} LIBS ${ARG_LIBS})
+  endforeach()
+endfunction()
+
+pqh_add_tests_in(core LIBS pqh_core)
+pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
 add_subdirectory(tools)
 add_subdirectory(properties)
 add_subdirectory(consumer)

@@ -1,1 +1,0 @@
-pqh_add_test(oracle_orientation_test orientation_test.cpp LIBS pqh_oracle)
