@@ -24,7 +24,7 @@ function(pqh_add_tests_in folder)
   endforeach()
 endfunction()
 
-pqh_add_tests_in(core LIBS pqh_core)
+pqh_add_tests_in(core LIBS pqh_core pqh_qhull_peer)
 pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
 add_subdirectory(tools)
 add_subdirectory(properties)
