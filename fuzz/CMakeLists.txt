@@ -1,1 +1,27 @@
-# fuzz targets: see issue 5
+# libFuzzer targets. With the fuzz preset (clang, PQH_LIBFUZZER=ON) each links libFuzzer; otherwise
+# each links replay_main.cpp, so gcc, gdb and valgrind run every corpus file and ctest replays them.
+add_library(pqh_fuzz_support STATIC codec.cpp)
+target_include_directories(pqh_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pqh_fuzz_support PUBLIC pqh_core PRIVATE pqh_warnings)
+if(NOT PQH_LIBFUZZER)
+  add_library(pqh_fuzz_replay STATIC replay_main.cpp)
+  target_link_libraries(pqh_fuzz_replay PRIVATE pqh_warnings)
+endif()
+
+# pqh_add_fuzzer(name LIBS ...): fuzz/<name>.cpp, replayed over corpus/<name>/ by ctest.
+function(pqh_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(fuzz_${name} ${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE pqh_fuzz_support ${ARG_LIBS} pqh_warnings)
+  if(PQH_LIBFUZZER)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_link_libraries(fuzz_${name} PRIVATE pqh_fuzz_replay)
+  endif()
+  if(PQH_BUILD_TESTS AND NOT PQH_LIBFUZZER)
+    add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name} ${PROJECT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS "replay")
+  endif()
+endfunction()
+
+pqh_add_fuzzer(parse LIBS pqh_io)

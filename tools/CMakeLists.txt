@@ -1,9 +1,9 @@
 # The pqh command line and its support libraries.
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Qhull REQUIRED)
 
 # pqh::io: grasp JSON (nlohmann-json); kept out of the core, which depends on Eigen only.
+# Built whenever tools, tests or fuzzers are (the parse fuzzer reads grasp JSON too).
 add_library(pqh_io io/grasp_json.cpp)
 add_library(pqh::io ALIAS pqh_io)
 target_include_directories(pqh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
@@ -11,14 +11,17 @@ target_link_libraries(pqh_io PUBLIC pqh_core PRIVATE nlohmann_json::nlohmann_jso
 
 add_subdirectory(peer)
 
-add_executable(pqh
-  pqh/main.cpp
-  pqh/input.cpp
-  pqh/cmd_quality.cpp
-  pqh/cmd_exact.cpp
-  pqh/cmd_check.cpp
-  pqh/cmd_grasp.cpp
-  pqh/cmd_bench.cpp
-)
-target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_qhull_peer
-                      nlohmann_json::nlohmann_json CLI11::CLI11 pqh_warnings)
+if(PQH_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+  add_executable(pqh
+    pqh/main.cpp
+    pqh/input.cpp
+    pqh/cmd_quality.cpp
+    pqh/cmd_exact.cpp
+    pqh/cmd_check.cpp
+    pqh/cmd_grasp.cpp
+    pqh/cmd_bench.cpp
+  )
+  target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_qhull_peer
+                        nlohmann_json::nlohmann_json CLI11::CLI11 pqh_warnings)
+endif()

@@ -87,15 +87,24 @@ bool parse_coordinate(std::string_view token, double& value, std::string& why) {
   return true;
 }
 
+enum class CountParse { ok, not_integer, too_large };
+
 // Reads a whole token as a non-negative integer no larger than `maximum`.
-bool parse_count(std::string_view token, std::int64_t maximum, std::int64_t& value) {
-  if (token.empty() || token.size() > 19) return false;
+CountParse parse_count(std::string_view token, std::int64_t maximum, std::int64_t& value) {
+  if (token.empty()) return CountParse::not_integer;
   value = 0;
+  bool too_large = false;
   for (char c : token) {
-    if (c < '0' || c > '9') return false;
+    if (c < '0' || c > '9') return CountParse::not_integer;
+    // Stop growing before value * 10 + digit could pass `maximum` (and so never overflow int64),
+    // but keep scanning so that "12x" is still reported as not an integer.
+    if (too_large || value > (maximum - (c - '0')) / 10) {
+      too_large = true;
+      continue;
+    }
     value = value * 10 + (c - '0');
   }
-  return value <= maximum;
+  return too_large ? CountParse::too_large : CountParse::ok;
 }
 
 std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
@@ -112,14 +121,14 @@ PointFile parse_qhull(std::string_view text, const ParseLimits& limits) {
   }
   auto header = tokens_of(line);
   std::int64_t dimension = 0;
-  if (!parse_count(header[0], 1000, dimension)) {
+  if (parse_count(header[0], kMaxDimension, dimension) == CountParse::not_integer) {
     file.outcome = Outcome::invalid(at_line(reader.line_number()) + "dimension '" +
                                     std::string(header[0]) + "' is not an integer in 2..8");
     return file;
   }
   if (dimension < kMinDimension || dimension > kMaxDimension) {
     file.outcome = Outcome::invalid(at_line(reader.line_number()) + "dimension " +
-                                    std::to_string(dimension) + " is outside 2..8");
+                                    std::string(header[0]) + " is outside 2..8");
     return file;
   }
   const std::size_t comment_start = line.find(header[0]) + header[0].size();
@@ -133,14 +142,17 @@ PointFile parse_qhull(std::string_view text, const ParseLimits& limits) {
   }
   auto count_tokens = tokens_of(line);
   std::int64_t count = 0;
-  if (count_tokens.size() != 1 || !parse_count(count_tokens[0], INT64_MAX / 16, count)) {
+  const CountParse parsed = count_tokens.size() == 1
+                                ? parse_count(count_tokens[0], limits.max_points, count)
+                                : CountParse::not_integer;
+  if (parsed == CountParse::not_integer) {
     file.outcome = Outcome::invalid(at_line(reader.line_number()) + "point count '" +
                                     std::string(line) + "' is not a non-negative integer");
     return file;
   }
-  if (count > limits.max_points) {
+  if (parsed == CountParse::too_large) {
     file.outcome = Outcome::invalid(at_line(reader.line_number()) + "point count " +
-                                    std::to_string(count) + " exceeds the limit of " +
+                                    std::string(count_tokens[0]) + " exceeds the limit of " +
                                     std::to_string(limits.max_points));
     return file;
   }

@@ -53,6 +53,7 @@ TEST(ParseQhull, RejectsEmptyInput) {
 TEST(ParseQhull, RejectsDimensionOutsideRange) {
   expect_invalid("1\n1\n0\n", "dimension 1 is outside 2..8");
   expect_invalid("9\n1\n0 0 0 0 0 0 0 0 0\n", "dimension 9 is outside 2..8");
+  expect_invalid("99999999999999999999999 rbox\n1\n0 0\n", "dimension 99999999999999999999999 is outside 2..8");
   expect_invalid("x\n1\n0 0\n", "line 1: dimension 'x'");
 }
 
@@ -64,7 +65,8 @@ TEST(ParseQhull, RejectsBadCount) {
 }
 
 TEST(ParseQhull, RejectsAbsurdCountBeforeAllocating) {
-  expect_invalid("6\n99999999999999\n1 2 3 4 5 6\n", "exceeds the limit");
+  expect_invalid("6\n99999999999999\n1 2 3 4 5 6\n", "point count 99999999999999 exceeds the limit of 67108864");
+  expect_invalid("6\n99999999999999999999999999\n", "exceeds the limit");
   expect_invalid("6\n60000000\n1 2 3 4 5 6\n", "fewer points than the count: expected 60000000, found 1");
 }
 
@@ -144,6 +146,20 @@ TEST(WriteQhull, GraspWrenchesRoundTripBitForBit) {
     ASSERT_EQ(file.outcome.status, Status::ok) << file.outcome.message;
     EXPECT_TRUE(file.points == wrenches.wrenches);
   }
+}
+
+}  // namespace
+}  // namespace pqh
+
+namespace pqh {
+namespace {
+
+// Found by the parse fuzzer (corpus/parse/regression-count-overflow.txt): a 19-digit count
+// overflowed int64 while it was being read (UBSan: signed integer overflow in parse_count).
+TEST(ParseQhullRegression, NineteenDigitCountDoesNotOverflow) {
+  const PointFile file = parse_qhull("6\n9999999994999999997\n77777777777\t7\n1\n");
+  EXPECT_EQ(file.outcome.status, Status::invalid_input);
+  EXPECT_EQ(file.outcome.message, "line 2: point count 9999999994999999997 exceeds the limit of 67108864");
 }
 
 }  // namespace
