@@ -1,6 +1,6 @@
 # libFuzzer targets. With the fuzz preset (clang, PQH_LIBFUZZER=ON) each links libFuzzer; otherwise
 # each links replay_main.cpp, so gcc, gdb and valgrind run every corpus file and ctest replays them.
-add_library(pqh_fuzz_support STATIC codec.cpp)
+add_library(pqh_fuzz_support STATIC codec.cpp degeneracy.cpp)
 target_include_directories(pqh_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pqh_fuzz_support PUBLIC pqh_core PRIVATE pqh_warnings)
 if(NOT PQH_LIBFUZZER)
@@ -8,10 +8,14 @@ if(NOT PQH_LIBFUZZER)
   target_link_libraries(pqh_fuzz_replay PRIVATE pqh_warnings)
 endif()
 
-# pqh_add_fuzzer(name LIBS ...): fuzz/<name>.cpp, replayed over corpus/<name>/ by ctest.
+# pqh_add_fuzzer(name [DEGENERACY_MUTATOR] LIBS ...): fuzz/<name>.cpp, replayed over corpus/<name>/
+# by ctest. DEGENERACY_MUTATOR adds the custom mutator (libFuzzer builds only: it calls LLVMFuzzerMutate).
 function(pqh_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "DEGENERACY_MUTATOR" "" "LIBS" ${ARGN})
   add_executable(fuzz_${name} ${name}.cpp)
+  if(ARG_DEGENERACY_MUTATOR AND PQH_LIBFUZZER)
+    target_sources(fuzz_${name} PRIVATE degeneracy_mutator.cpp)
+  endif()
   target_link_libraries(fuzz_${name} PRIVATE pqh_fuzz_support ${ARG_LIBS} pqh_warnings)
   if(PQH_LIBFUZZER)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
