@@ -1,0 +1,245 @@
+// Wolfe's algorithm for the min-norm point of conv(P) (Math. Programming 11, 1976), in the
+// notation of the paper: a corral S with convex weights w, the current point x = P_S w, major
+// cycles that add the point most opposed to x, and minor cycles that move x to the affine
+// minimiser of S and drop points whose weight would turn negative. The stopping test and the
+// error bound use a certificate (see scan()) that stays sharp when |x| << s.
+#include "pqh/min_norm.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pqh {
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
+
+// m * 2^exponent entry by entry: exact unless a result leaves the normal range.
+template <typename Matrix>
+Matrix times_power_of_two(const Matrix& m, int exponent) {
+  return m.unaryExpr([exponent](double value) { return std::ldexp(value, exponent); });
+}
+
+// The corral and its point. squared_norm and kkt_bound describe `point`; kkt_bound is the
+// certified distance bound |x| - max(0, min_j n.p_j / |n|), filled by the scan of a major cycle.
+struct Corral {
+  std::vector<std::int32_t> indices;
+  std::vector<double> weights;
+  Eigen::VectorXd point;
+  double squared_norm{0.0};
+  double kkt_bound{std::numeric_limits<double>::infinity()};
+};
+
+// x = P_S w. Computed from the weights, not from the affine solve, so x is a convex combination
+// of input points up to the rounding of this sum, which the error bound accounts for.
+void update_point(const Points& q, Corral& corral) {
+  corral.point.setZero(q.rows());
+  for (std::size_t i = 0; i < corral.indices.size(); ++i) {
+    corral.point += corral.weights[i] * q.col(corral.indices[i]);
+  }
+  corral.squared_norm = corral.point.squaredNorm();
+}
+
+// Affine weights v (sum 1) of the point of aff(S) nearest the origin: min |q0 + D a| with
+// D = [q_i - q0], solved by column-pivoting QR of D rather than by Wolfe's normal equations,
+// whose Gram matrix would square the condition number of a near-dependent corral.
+// @return false when S is numerically affinely dependent (rank of D below |S| - 1).
+bool affine_minimizer(const Points& q, const Corral& corral, std::vector<double>& v) {
+  const std::size_t size = corral.indices.size();
+  v.assign(size, 0.0);
+  // The base is the point of largest weight: its affine weight 1 - sum a is then the largest,
+  // so the cancellation in it costs the least relative accuracy.
+  const std::size_t base = static_cast<std::size_t>(
+      std::max_element(corral.weights.begin(), corral.weights.end()) - corral.weights.begin());
+  if (size == 1) {
+    v[0] = 1.0;
+    return true;
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(size - 1);
+  if (m > q.rows()) return false;
+  const Eigen::VectorXd q0 = q.col(corral.indices[base]);
+  Eigen::MatrixXd differences(q.rows(), m);
+  for (std::size_t i = 0, column = 0; i < size; ++i) {
+    if (i == base) continue;
+    differences.col(static_cast<Eigen::Index>(column++)) = q.col(corral.indices[i]) - q0;
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(differences);
+  if (qr.rank() < m) return false;
+  Eigen::VectorXd a = qr.solve(-q0);
+  // One step of refinement on the residual recovers digits lost to a poorly conditioned D.
+  a += qr.solve(-(q0 + differences * a));
+  double sum = 0.0;
+  for (std::size_t i = 0, column = 0; i < size; ++i) {
+    if (i == base) continue;
+    v[i] = a(static_cast<Eigen::Index>(column++));
+    sum += v[i];
+  }
+  v[base] = 1.0 - sum;
+  return std::all_of(v.begin(), v.end(), [](double value) { return std::isfinite(value); });
+}
+
+// Minor cycles: move x towards the affine minimiser y of S until y lies in conv(S).
+// Each pass removes at least one point, so at most |S| passes run.
+// @return false when S turns out affinely dependent (a numerical stall).
+bool minor_cycles(const Points& q, const MinNormOptions& options, Corral& corral) {
+  std::vector<double> v;
+  const std::size_t passes = corral.indices.size() + 1;
+  for (std::size_t pass = 0; pass < passes; ++pass) {
+    if (!affine_minimizer(q, corral, v)) return false;
+    if (std::all_of(v.begin(), v.end(),
+                    [&](double value) { return value > options.weight_tolerance; })) {
+      corral.weights = v;
+      update_point(q, corral);
+      return true;
+    }
+    // Wolfe's step: the largest theta in [0, 1] keeping (1 - theta) w + theta v >= 0, limited by
+    // the weights that the affine minimiser would make (nearly) non-positive.
+    double theta = 1.0;
+    std::size_t blocking = corral.indices.size();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double w = corral.weights[i];
+      if (v[i] <= options.weight_tolerance && w > v[i]) {
+        const double t = w / (w - v[i]);
+        if (t < theta) {
+          theta = t;
+          blocking = i;
+        }
+      }
+    }
+    theta = std::clamp(theta, 0.0, 1.0);
+    Corral next;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double w = (1.0 - theta) * corral.weights[i] + theta * v[i];
+      if (i == blocking || w <= options.weight_tolerance) continue;
+      next.indices.push_back(corral.indices[i]);
+      next.weights.push_back(w);
+      sum += w;
+    }
+    // The weights summed to 1 before the drop, so some weight >= 1 / |S| survives unless every
+    // weight is rounding noise, which only a corrupted state could produce.
+    if (next.indices.empty() || !(sum > 0.0)) return false;
+    for (double& w : next.weights) w /= sum;
+    corral.indices = std::move(next.indices);
+    corral.weights = std::move(next.weights);
+  }
+  return false;
+}
+
+// The separating direction of the current corral: x minus its projection on the corral's
+// tangent space span{q_i - q_0}. In exact arithmetic it is x itself (x is the affine minimiser,
+// orthogonal to that space); in floating point x carries an error of about u * s in every
+// direction, which tilts x by u * s / |x| when |x| << s, while this residual is accurate to
+// about u * |x|. Any direction gives a valid bound, so the choice only sharpens it.
+Eigen::VectorXd separating_direction(const Points& q, const Corral& corral) {
+  const std::size_t size = corral.indices.size();
+  if (size == 1) return corral.point;
+  const Eigen::VectorXd q0 = q.col(corral.indices[0]);
+  Eigen::MatrixXd tangents(q.rows(), static_cast<Eigen::Index>(size - 1));
+  for (std::size_t i = 1; i < size; ++i) {
+    tangents.col(static_cast<Eigen::Index>(i - 1)) = q.col(corral.indices[i]) - q0;
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(tangents);
+  return corral.point - tangents * qr.solve(corral.point);
+}
+
+// A major cycle's scan: the point most opposed to the separating direction n, and the distance
+// bound it certifies: every z in conv(P) has |z| >= min_j n.p_j / |n|, and |x| is attained, so
+// the distance lies in [max(0, min_j n.p_j / |n|), |x|]. With n = x this is Wolfe's gap test
+// (min_j x.p_j / |x| = |x| - gap / |x|).
+std::int32_t scan(const Points& q, Corral& corral) {
+  const Eigen::VectorXd direction = separating_direction(q, corral);
+  const Eigen::RowVectorXd dots = direction.transpose() * q;
+  Eigen::Index most_opposed = 0;
+  const double min_dot = dots.minCoeff(&most_opposed);
+  const double norm = std::sqrt(corral.squared_norm);
+  const double direction_norm = direction.norm();
+  const double lower = direction_norm > 0.0 ? std::max(0.0, min_dot / direction_norm) : 0.0;
+  corral.kkt_bound = std::max(0.0, norm - lower);
+  return static_cast<std::int32_t>(most_opposed);
+}
+
+}  // namespace
+
+MinNormResult min_norm_point(const Points& points, const MinNormOptions& options) {
+  MinNormResult result;
+  if (const Outcome valid = validate_points(points); !valid.is_ok()) {
+    result.status = valid.status;
+    result.message = valid.message;
+    return result;
+  }
+  const Eigen::Index d = points.rows();
+  const Eigen::Index n = points.cols();
+  const double s = points.cwiseAbs().maxCoeff();
+  if (s == 0.0) {
+    result.point = Eigen::VectorXd::Zero(d);
+    result.indices = {0};
+    result.weights = {1.0};
+    return result;
+  }
+  // Scaling by a power of two is exact (bar entries pushed below the normal range, which lose
+  // at most 2^-1074 * 2^e, far below u * s), and keeps squares of the scaled data in [1, 4).
+  const int exponent = std::ilogb(s);
+  const Points q = times_power_of_two(points, -exponent);
+  const double scaled_s = std::ldexp(s, -exponent);
+
+  Corral corral;
+  {
+    Eigen::Index nearest = 0;
+    q.colwise().squaredNorm().minCoeff(&nearest);
+    result.distance_tests += n;
+    corral.indices = {static_cast<std::int32_t>(nearest)};
+    corral.weights = {1.0};
+    update_point(q, corral);
+  }
+  const std::int64_t cap = options.iteration_factor * (n + d) + 1000;
+  const double target = options.optimality_tolerance * scaled_s;
+  while (true) {
+    const std::int32_t most_opposed = scan(q, corral);
+    result.distance_tests += n;
+    if (corral.kkt_bound <= target) break;
+    // In exact arithmetic n . p_j = n . x on the corral, so a corral member here is rounding.
+    if (std::find(corral.indices.begin(), corral.indices.end(), most_opposed) !=
+        corral.indices.end()) {
+      break;
+    }
+    if (result.iterations >= cap) {
+      result.status = Status::iteration_limit;
+      result.message = "Wolfe's algorithm hit its cap of " + std::to_string(cap) + " major cycles";
+      break;
+    }
+    ++result.iterations;
+    Corral candidate = corral;
+    candidate.indices.push_back(most_opposed);
+    candidate.weights.push_back(0.0);
+    // Wolfe's norm decreases strictly every major cycle; when rounding stops that, the previous
+    // corral is the best this precision can do, and its certificate keeps the bound honest.
+    if (!minor_cycles(q, options, candidate)) break;
+    if (!(candidate.squared_norm < corral.squared_norm)) break;
+    corral = std::move(candidate);
+  }
+
+  const double rounding =
+      options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * scaled_s;
+  result.distance = std::ldexp(std::sqrt(corral.squared_norm), exponent);
+  result.point = times_power_of_two(corral.point, exponent);
+  // Support listed by input index, so equal inputs give equal, readable results.
+  std::vector<std::size_t> order(corral.indices.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return corral.indices[a] < corral.indices[b]; });
+  for (std::size_t i : order) {
+    result.indices.push_back(corral.indices[i]);
+    result.weights.push_back(corral.weights[i]);
+  }
+  result.error_bound = std::ldexp(corral.kkt_bound + rounding, exponent);
+  if (!std::isfinite(result.distance) || !std::isfinite(result.error_bound)) {
+    result.status = Status::numerical_failure;
+    result.message = "the distance overflows a double (s = " + std::to_string(s) + ")";
+  }
+  return result;
+}
+
+}  // namespace pqh
