@@ -1,16 +1,71 @@
-// pqh quality: Compute the quality of a point set or grasp file (FILE or - for stdin).
+// pqh quality: the quality of point sets or grasp files, one JSON line each (DESIGN.md keys).
+//
+// Exit codes: 0 when every input ends ok or not_full_dimensional; 1 when some input ends with
+// iteration_limit or numerical_failure (its JSON line is still printed, with "message", and one line
+// goes to stderr); 2 on bad input or usage (one line on stderr, nothing more is processed), which
+// includes a point matrix the core itself rejects as invalid_input.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "cli.h"
+#include "pqh/quality.h"
+#include "qhull_peer.h"
 
 namespace pqh::cli {
+namespace {
+
+nlohmann::json to_json(const Result& result) {
+  nlohmann::json json;
+  json["quality"] = result.quality;
+  json["force_closure"] = result.force_closure;
+  json["status"] = std::string(to_string(result.status));
+  json["algorithm"] = std::string(to_string(result.algorithm));
+  json["dimension"] = result.dimension;
+  json["points"] = result.points;
+  json["points_added"] = result.stats.points_added;
+  json["hyperplanes_created"] = result.stats.hyperplanes_created;
+  json["distance_tests"] = result.stats.distance_tests;
+  json["iterations"] = result.stats.iterations;
+  json["terminated_early"] = result.stats.terminated_early;
+  json["error_bound"] = result.error_bound;
+  json["nearest_facet"] = result.nearest_facet;
+  json["definition4_distance"] = result.definition4_distance;
+  json["seconds"] = result.stats.seconds;
+  if (result.status != Status::ok) json["message"] = result.message;
+  if (!result.witness_indices.empty()) {
+    json["witness_indices"] = result.witness_indices;
+    json["witness_weights"] = result.witness_weights;
+  }
+  return json;
+}
+
+}  // namespace
 
 void add_quality(CLI::App& app, int& exit_code) {
-  auto path = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("quality", "Compute the quality of a point set or grasp file (FILE or - for stdin)");
-  command->add_option("input", *path, "FILE, or - for standard input");
-  command->callback([path, &exit_code] {
-    if (!path->empty()) load_input(*path);
-    exit_code = kExitBadInput;
-    throw InputError("quality: not available yet (issue pending)");
+  auto paths = std::make_shared<std::vector<std::string>>();
+  auto algorithm_name = std::make_shared<std::string>("pqh");
+  CLI::App* command = app.add_subcommand(
+      "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
+  command->add_option("--algorithm", *algorithm_name, "quickhull, pqh, pqh-heap or qhull (default pqh)")
+      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "qhull"}));
+  command->add_option("input", *paths, "FILE..., or - for standard input")->required();
+  command->callback([paths, algorithm_name, &exit_code] {
+    Algorithm algorithm = Algorithm::pqh;
+    if (!parse_algorithm(*algorithm_name, algorithm)) throw InputError("unknown algorithm " + *algorithm_name);
+    exit_code = kExitOk;
+    for (const std::string& path : *paths) {
+      const Input input = load_input(path);
+      const Result result =
+          algorithm == Algorithm::qhull ? qhull_quality(input.points) : quality(input.points, algorithm);
+      if (result.status == Status::invalid_input) throw InputError(path + ": " + result.message);
+      print_json(to_json(result));
+      if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
+        std::cerr << "pqh: " << path << ": " << to_string(result.status) << ": " << result.message << '\n';
+        exit_code = kExitDisagree;
+      }
+    }
   });
 }
 

@@ -41,6 +41,22 @@ struct Options {
   std::int64_t iteration_factor{4};
   /// Keep the final (partial) hull's facets in Result::hull, for check_hull() and tests.
   bool keep_hull{false};
+  /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
+  /// horizon ridge gets a normal tilted by up to ~u * s / height, so it is never built: the facet
+  /// beyond that ridge is absorbed into the visible set instead, which moves the hull inward by at
+  /// most the height (added to error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt
+  /// (~u * s^2 / h) and absorption (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
+  double degenerate_height_factor{1e-7};
+  /// Flatness is the contract's affine_rank() < d; it is asked only when the greedy initial simplex
+  /// has a height below flat_check_factor * max(n, d) * u * s, since a simplex of heights h bounds
+  /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold
+  /// is 16 * max(n, d) * u * s: 1e6 leaves a margin far beyond that factor.
+  double flat_check_factor{1e6};
+  /// Before stopping on Lemma 2, test the remaining outside points against the nearest facet: a
+  /// QuickHull outside set holds each point once, so an empty one does not prove the facet final
+  /// (Algorithm 1 as printed stops early on `rbox 1000 D6 t1`). false reproduces the paper's
+  /// loop literally, for study only: its answers can be wrong.
+  bool verify_lemma2{true};
 };
 
 /// One facet of a (partial) hull: its d vertices (input indices) and oriented hyperplane
@@ -50,6 +66,12 @@ struct Facet {
   std::vector<std::int32_t> vertices;
   Eigen::VectorXd normal;
   double offset{0.0};
+  /// In a hull (Result::hull, PartialHull::facets()): neighbours[i] is the index, in the same list,
+  /// of the facet sharing the ridge opposite vertices[i]. Empty for a lone facet.
+  std::vector<std::int32_t> neighbours;
+  /// Input indices of the points beyond this facet still waiting for expansion (QuickHull's outside
+  /// set); empty for every facet of a complete hull and for the Lemma 2 facet.
+  std::vector<std::int32_t> outside_set;
 };
 
 /// Effort counters (the paper's two measures first).

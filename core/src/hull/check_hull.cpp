@@ -1,0 +1,264 @@
+// check_hull(): named validity checks of a (partial) hull, after CGAL's is_strongly_convex_3 family.
+#include "pqh/check_hull.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pqh {
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
+
+class Collector {
+ public:
+  Collector(HullCheck& check, std::size_t limit) : check_(check), limit_(limit) {}
+  void add(HullFailure failure, std::int32_t facet, std::int32_t other, const std::string& message) {
+    if (check_.failures.size() < limit_) check_.failures.push_back({failure, facet, other, message});
+  }
+  [[nodiscard]] bool full() const { return check_.failures.size() >= limit_; }
+
+ private:
+  HullCheck& check_;
+  std::size_t limit_;
+};
+
+double signed_distance(const Facet& facet, const Points& points, std::int32_t index) {
+  return facet.normal.dot(points.col(index)) - facet.offset;
+}
+
+std::string number(double value) {
+  std::ostringstream text;
+  text.precision(3);
+  text << value;
+  return text.str();
+}
+
+// A facet's own rounding: its normal tilts by about eps / h (h: the thinnest height of its vertex
+// simplex, the smallest |R_kk| of a QR of its edges), which moves distances measured at a lever
+// L from its vertices by eps * L / h. Rounding-level non-convexity between nearly coplanar, thin
+// facets (a grasp's ellipse of k coplanar wrenches makes many) stays within that, a real defect not.
+double facet_tolerance(const Points& points, const Facet& facet, double eps, double factor, double extra) {
+  const Eigen::Index d = points.rows();
+  Eigen::MatrixXd edges(d, d - 1);
+  double lever = 0.0;
+  for (Eigen::Index c = 0; c < d; ++c) {
+    lever = std::max(lever, (points.col(facet.vertices[static_cast<std::size_t>(c)]) -
+                             facet.offset * facet.normal).norm());
+    if (c > 0) edges.col(c - 1) = points.col(facet.vertices[static_cast<std::size_t>(c)]) - points.col(facet.vertices[0]);
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(edges);
+  double height = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < d - 1; ++k) height = std::min(height, std::abs(qr.matrixQR()(k, k)));
+  const double tilt = height > 0.0 ? lever / height : std::numeric_limits<double>::infinity();
+  return factor * eps * (1.0 + tilt) + extra;
+}
+
+// Vertex indices and normal: everything the geometric checks below rely on.
+bool check_facet(const Points& points, const Facet& facet, std::int32_t k, double eps,
+                 const CheckHullOptions& check, double& tolerance, Collector& out) {
+  const auto d = static_cast<std::size_t>(points.rows());
+  std::vector<std::int32_t> sorted = facet.vertices;
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted.size() != d || sorted.front() < 0 || sorted.back() >= points.cols() ||
+      std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    out.add(HullFailure::bad_vertex_index, k, -1, "facet " + std::to_string(k) + " has a bad vertex list");
+    return false;
+  }
+  if (static_cast<std::size_t>(facet.normal.size()) != d || !facet.normal.allFinite() ||
+      !std::isfinite(facet.offset) || std::abs(facet.normal.norm() - 1.0) > check.unit_tolerance) {
+    out.add(HullFailure::bad_normal, k, -1, "facet " + std::to_string(k) + " has a bad normal");
+    return false;
+  }
+  tolerance = facet_tolerance(points, facet, eps, check.tolerance_factor, check.extra_tolerance);
+  for (std::int32_t v : facet.vertices) {
+    const double off = std::abs(signed_distance(facet, points, v));
+    if (off > tolerance) {
+      out.add(HullFailure::vertex_off_hyperplane, k, v,
+              "vertex " + std::to_string(v) + " of facet " + std::to_string(k) + " is " + number(off) +
+                  " off its hyperplane (tolerance " + number(tolerance) + ")");
+    }
+  }
+  return true;
+}
+
+void check_links(const Points& points, const std::vector<Facet>& hull, const std::vector<bool>& valid,
+                 const std::vector<double>& tolerances, Collector& out) {
+  const auto size = static_cast<std::int32_t>(hull.size());
+  for (std::int32_t k = 0; k < size && !out.full(); ++k) {
+    if (!valid[static_cast<std::size_t>(k)]) continue;
+    const Facet& facet = hull[static_cast<std::size_t>(k)];
+    const double tolerance = tolerances[static_cast<std::size_t>(k)];
+    if (facet.neighbours.size() != facet.vertices.size()) {
+      out.add(HullFailure::broken_neighbour_link, k, -1, "facet " + std::to_string(k) + " lacks neighbour links");
+      continue;
+    }
+    for (std::size_t i = 0; i < facet.neighbours.size(); ++i) {
+      const std::int32_t g = facet.neighbours[i];
+      const std::string pair = "facet " + std::to_string(k) + " / " + std::to_string(g);
+      if (g < 0 || g >= size || g == k || !valid[static_cast<std::size_t>(g)]) {
+        out.add(HullFailure::broken_neighbour_link, k, g, pair + ": neighbour index out of range");
+        continue;
+      }
+      const Facet& other = hull[static_cast<std::size_t>(g)];
+      if (std::count(other.neighbours.begin(), other.neighbours.end(), k) != 1) {
+        out.add(HullFailure::broken_neighbour_link, k, g, pair + ": the neighbour does not link back once");
+        continue;
+      }
+      std::int32_t far = -1;
+      int shared = 0;
+      for (std::int32_t v : other.vertices) {
+        const bool in_facet = std::find(facet.vertices.begin(), facet.vertices.end(), v) != facet.vertices.end();
+        if (in_facet && v != facet.vertices[i]) ++shared;
+        if (!in_facet) far = v;
+      }
+      if (shared != static_cast<int>(facet.vertices.size()) - 1 || far < 0) {
+        out.add(HullFailure::broken_neighbour_link, k, g, pair + ": they do not share the ridge opposite vertex " +
+                                                              std::to_string(facet.vertices[i]));
+        continue;
+      }
+      const double beyond = signed_distance(facet, points, far);
+      if (beyond > tolerance) {
+        out.add(HullFailure::non_convex_ridge, k, g,
+                pair + ": far vertex " + std::to_string(far) + " lies " + number(beyond) +
+                    " beyond (tolerance " + number(tolerance) + ")");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view to_string(HullFailure failure) {
+  switch (failure) {
+    case HullFailure::empty_hull: return "empty_hull";
+    case HullFailure::bad_vertex_index: return "bad_vertex_index";
+    case HullFailure::bad_normal: return "bad_normal";
+    case HullFailure::vertex_off_hyperplane: return "vertex_off_hyperplane";
+    case HullFailure::broken_neighbour_link: return "broken_neighbour_link";
+    case HullFailure::non_convex_ridge: return "non_convex_ridge";
+    case HullFailure::wrong_orientation: return "wrong_orientation";
+    case HullFailure::point_outside_facet: return "point_outside_facet";
+    case HullFailure::lemma2_violation: return "lemma2_violation";
+  }
+  return "unknown";
+}
+
+std::string HullCheck::summary() const {
+  if (failures.empty()) return "ok";
+  std::string text;
+  for (const HullIssue& issue : failures) {
+    text += std::string(to_string(issue.failure)) + ": " + issue.message + "\n";
+  }
+  return text;
+}
+
+HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const Options& options,
+                     const CheckHullOptions& check) {
+  HullCheck result;
+  Collector out(result, check.max_failures);
+  const auto d = static_cast<std::size_t>(points.rows());
+  const double s = points.size() > 0 ? points.cwiseAbs().maxCoeff() : 0.0;
+  const double eps = options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * s;
+  if (hull.size() < d + 1) {
+    out.add(HullFailure::empty_hull, -1, -1, "a hull needs d + 1 facets, got " + std::to_string(hull.size()));
+    return result;
+  }
+  std::vector<bool> valid(hull.size());
+  std::vector<double> tolerances(hull.size(), 0.0);
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    valid[k] = check_facet(points, hull[k], static_cast<std::int32_t>(k), eps, check, tolerances[k], out);
+  }
+  check_links(points, hull, valid, tolerances, out);
+
+  Eigen::VectorXd centroid = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d));
+  std::vector<bool> is_vertex(static_cast<std::size_t>(points.cols()), false);
+  std::vector<bool> waiting(static_cast<std::size_t>(points.cols()), false);
+  std::int64_t vertices = 0;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    if (!valid[k]) continue;
+    for (std::int32_t v : hull[k].vertices) {
+      if (!is_vertex[static_cast<std::size_t>(v)]) centroid += points.col(v), ++vertices;
+      is_vertex[static_cast<std::size_t>(v)] = true;
+    }
+    for (std::int32_t p : hull[k].outside_set) {
+      if (p >= 0 && p < points.cols()) waiting[static_cast<std::size_t>(p)] = true;
+    }
+  }
+  if (vertices > 0) centroid /= static_cast<double>(vertices);
+  const auto count = static_cast<std::int32_t>(hull.size());
+  for (std::int32_t k = 0; k < count && !out.full(); ++k) {
+    const Facet& facet = hull[static_cast<std::size_t>(k)];
+    if (!valid[static_cast<std::size_t>(k)]) continue;
+    const double tolerance = tolerances[static_cast<std::size_t>(k)];
+    const double beyond = facet.normal.dot(centroid) - facet.offset;
+    if (beyond > tolerance) {
+      out.add(HullFailure::wrong_orientation, k, -1,
+              "facet " + std::to_string(k) + " has the vertex centroid " + number(beyond) + " beyond it");
+    }
+  }
+  if (static_cast<std::int64_t>(hull.size()) * points.cols() > check.max_point_tests) return result;
+  for (std::int32_t k = 0; k < count && !out.full(); ++k) {
+    const Facet& facet = hull[static_cast<std::size_t>(k)];
+    if (!valid[static_cast<std::size_t>(k)]) continue;
+    const double tolerance = tolerances[static_cast<std::size_t>(k)];
+    for (std::int32_t p = 0; p < points.cols(); ++p) {
+      const double beyond = signed_distance(facet, points, p);
+      if (beyond > tolerance && !waiting[static_cast<std::size_t>(p)]) {
+        out.add(HullFailure::point_outside_facet, k, p,
+                "point " + std::to_string(p) + " lies " + number(beyond) + " beyond facet " + std::to_string(k) +
+                    " and in no outside set (tolerance " + number(tolerance) + ")");
+        break;
+      }
+    }
+  }
+  return result;
+}
+
+HullCheck check_hull(const Points& points, const Result& result, const Options& options,
+                     const CheckHullOptions& check) {
+  CheckHullOptions widened = check;
+  widened.extra_tolerance += result.error_bound;
+  HullCheck outcome = check_hull(points, result.hull, options, widened);
+  if (result.status != Status::ok || result.quality <= 0.0 || result.hull.empty()) return outcome;
+  const double s = points.cwiseAbs().maxCoeff();
+  const double eps = options.rounding_factor * static_cast<double>(points.rows()) * kUnitRoundoff * s;
+  std::vector<std::int32_t> wanted = result.nearest_facet;
+  std::sort(wanted.begin(), wanted.end());
+  double smallest = std::numeric_limits<double>::infinity();
+  const Facet* nearest = nullptr;
+  for (const Facet& facet : result.hull) {
+    smallest = std::min(smallest, facet.offset);
+    std::vector<std::int32_t> vertices = facet.vertices;
+    std::sort(vertices.begin(), vertices.end());
+    if (vertices == wanted) nearest = &facet;
+  }
+  Collector out(outcome, check.max_failures + 3);
+  const double tolerance =
+      nearest ? facet_tolerance(points, *nearest, eps, widened.tolerance_factor, widened.extra_tolerance) : 0.0;
+  if (nearest == nullptr) {
+    out.add(HullFailure::lemma2_violation, -1, -1, "nearest_facet is not a facet of the hull");
+  } else if (!nearest->outside_set.empty()) {
+    out.add(HullFailure::lemma2_violation, -1, -1,
+            "nearest_facet still has " + std::to_string(nearest->outside_set.size()) + " outside points");
+  } else if (nearest->offset > smallest + tolerance) {
+    out.add(HullFailure::lemma2_violation, -1, -1,
+            "nearest_facet's offset " + number(nearest->offset) + " exceeds the smallest " + number(smallest));
+  } else {
+    // Lemma 2 proper: no input point beyond the nearest facet, wherever it waits.
+    for (std::int32_t p = 0; p < points.cols(); ++p) {
+      const double beyond = signed_distance(*nearest, points, p);
+      if (beyond > tolerance) {
+        out.add(HullFailure::lemma2_violation, -1, p,
+                "point " + std::to_string(p) + " lies " + number(beyond) + " beyond nearest_facet");
+        break;
+      }
+    }
+  }
+  return outcome;
+}
+
+}  // namespace pqh

@@ -1,0 +1,390 @@
+// The main loop of Algorithm 1 and its three facet-selection policies, the results a run hands
+// back, and the instantiations Engine<2> .. Engine<8>.
+#include "engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "expand.h"
+#include "initial_simplex.h"
+
+namespace pqh::hull {
+namespace {
+
+// Definition 4 asks whether the origin's projection lies in the facet; barycentric coordinates down
+// to -1e-12 (relative, far above their rounding of ~d * u * condition) count as inside.
+constexpr double kBarycentricTolerance = 1e-12;
+
+}  // namespace
+
+template <int D>
+Engine<D>::Engine(const EngineInput& input)
+    : input_(input),
+      points_(input.scaled->data()),
+      n_(static_cast<std::int32_t>(input.scaled->cols())),
+      eps_(input.tolerances.coplanar),
+      lever_factor_(2.0 * std::sqrt(static_cast<double>(D))) {}
+
+// A facet's thickness. A backward-stable QR leaves the normal tilted by about eps * l / (s * h)
+// (l: its longest edge, h: its thinnest height), which moves the distance of a point at lever
+// L <= 2 sqrt(d) s by eps * 2 sqrt(d) * l / h. The case that forced it: bar grasp 52 of
+// tests/core/hull_policies_test.cpp (sample_grasp(bar, 4, 8, 0.5, 52)), where three contacts on one
+// face put 24 wrenches in one hyperplane; a triangle of it 1e4 times thinner than long tilted enough
+// (1e-9) to put a coplanar wrench "beyond" it by more than eps, and its expansion from that point
+// found no horizon to speak of, losing the point.
+template <int D>
+void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
+  facet.normal = plane.normal;
+  facet.offset = plane.offset;
+  facet.thickness = plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
+                                           : std::numeric_limits<double>::infinity();
+}
+
+template <int D>
+template <typename Targets>
+void Engine<D>::assign(std::int32_t index, const Targets& targets) {
+  double nearest_miss = 0.0;
+  for (std::int32_t target : targets) {
+    FacetRecord<D>& facet = arena_[target];
+    const double height = distance(facet, index);
+    if (height > facet.thickness) {
+      add_outside(facet, index, height);
+      return;
+    }
+    nearest_miss = std::max(nearest_miss, height);
+  }
+  dropped_loss_ = std::max(dropped_loss_, nearest_miss);
+}
+
+template <int D>
+EngineOutput Engine<D>::run() {
+  EngineOutput output;
+  if (!build_initial_simplex(output)) {
+    output.stats = stats_;
+    return output;
+  }
+  // Warm the arena and the scratch for a typical run, so early expansions do not reallocate.
+  arena_.reserve_for(static_cast<std::size_t>(std::min<std::int64_t>(4 * std::int64_t{n_} + 1024, 1 << 16)));
+  partition_all();
+  const bool lemma_policy = input_.algorithm != Algorithm::quickhull;
+  const bool use_heap = input_.algorithm == Algorithm::pqh_heap;
+  Observer* observer = input_.observer;
+  const std::int64_t cap = input_.options.iteration_factor * static_cast<std::int64_t>(n_) + 1000;
+  bool lemma2_phase = false;
+  std::int32_t nearest = -1;
+  for (;;) {
+    if (stats_.iterations >= cap) {
+      output.ending = EngineOutput::Ending::failure;
+      output.status = Status::iteration_limit;
+      output.message = "the expansion cap of " + std::to_string(cap) + " was reached";
+      output.stats = stats_;
+      return output;
+    }
+    std::int32_t chosen;
+    // Algorithm 1, lines 4-8: QuickHull's selection while some facet has a non-positive offset.
+    // The paper writes `o < 0`, but a zero offset puts the origin on that facet's hyperplane, not
+    // inside, and Lemma 1 needs every offset > 0. The count is kept as facets come and go, which
+    // decides exactly what the loop over all facets would.
+    if (!lemma_policy || nonpositive_facets_ > 0) {
+      lemma2_phase = false;
+      chosen = quickhull_select();
+      if (chosen < 0) break;  // no outside set left: the full hull
+    } else {
+      if (!lemma2_phase) {
+        lemma2_phase = true;
+        if (use_heap && !heap_active_) {
+          heap_active_ = true;
+          for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+            if (arena_[slot].live) heap_.push_back({arena_[slot].offset, slot, arena_[slot].generation});
+          }
+          std::make_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) {
+            return a.offset > b.offset || (a.offset == b.offset && a.slot > b.slot);
+          });
+        }
+        if (observer) observer->on_lemma1_switch(*this);
+      }
+      // Lines 10-13: the facet nearest the origin; Lemma 2 when its outside set is empty.
+      chosen = use_heap ? nearest_by_heap() : nearest_by_scan();
+      if (arena_[chosen].outside_set.empty() &&
+          !(input_.options.verify_lemma2 && collect_beyond(chosen))) {
+        nearest = chosen;
+        break;
+      }
+    }
+    if (observer) observer->on_expand(*this, export_facet(chosen), arena_[chosen].furthest);
+    if (!expand(chosen, output)) {
+      output.stats = stats_;
+      return output;
+    }
+  }
+  if (nearest < 0) nearest = nearest_by_scan();
+  stats_.terminated_early = outside_facets_ > 0;
+  output.ending = arena_[nearest].offset > 0.0 ? EngineOutput::Ending::inside : EngineOutput::Ending::outside;
+  output.nearest = export_facet(nearest);
+  output.nearest_error = unscale(nearest_error(nearest));
+  output.absorbed_loss = unscale(absorbed_loss_);
+  output.dropped_loss = unscale(dropped_loss_);
+  if (output.ending == EngineOutput::Ending::outside) {
+    std::int32_t facet = -1;
+    const double value = definition4(facet);
+    // No facet with a negative offset: the origin is on the hull's boundary (offset 0).
+    output.definition4_distance = std::isfinite(value) ? unscale(value) : std::abs(output.nearest.offset);
+  } else {
+    output.definition4_distance = output.nearest.offset;
+  }
+  if (input_.options.keep_hull) output.hull = export_hull(true);
+  if (observer) observer->on_terminate(*this, &output.nearest);
+  output.stats = stats_;
+  return output;
+}
+
+// QuickHull's selection (QuickHullSelectFacet): the oldest facet with a non-empty outside set.
+template <int D>
+std::int32_t Engine<D>::quickhull_select() {
+  while (queue_head_ < queue_.size()) {
+    const auto [slot, generation] = queue_[queue_head_++];
+    // A facet whose points all moved to a Lemma 2 candidate (collect_beyond) waits for nothing.
+    if (arena_[slot].live && arena_[slot].generation == generation && !arena_[slot].outside_set.empty()) {
+      return slot;
+    }
+  }
+  queue_.clear();
+  queue_head_ = 0;
+  return -1;
+}
+
+// pqh, line 10 as printed: a brute-force scan of every live facet. Ties go to the lower slot, the
+// same order the heap uses, so pqh and pqh-heap expand the same facets.
+template <int D>
+std::int32_t Engine<D>::nearest_by_scan() const {
+  std::int32_t best = -1;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (arena_[slot].live && (best < 0 || arena_[slot].offset < arena_[best].offset)) best = slot;
+  }
+  return best;
+}
+
+// Lemma 2 needs the nearest facet to have no point beyond it, but a QuickHull outside set holds
+// only the points assigned to that facet: a point beyond several facets sits in one set. So an
+// empty outside set does not make a facet final, and Algorithm 1 as printed can stop early with too
+// small a quality (`rbox 1000 D6 t1`: 0.1713 after 7 expansions; the hull's true 0.4877). The
+// remaining outside points beyond the candidate therefore move to its outside set; a set whose
+// bounding box lies below the candidate's hyperplane is skipped whole. Returns whether any moved.
+template <int D>
+bool Engine<D>::collect_beyond(std::int32_t slot) {
+  FacetRecord<D>& candidate = arena_[slot];
+  for (std::int32_t other = 0; other < arena_.slots(); ++other) {
+    FacetRecord<D>& source = arena_[other];
+    if (!source.live || other == slot || source.outside_set.empty()) continue;
+    double reach = -candidate.offset;
+    for (int c = 0; c < D; ++c) {
+      const double weight = candidate.normal[static_cast<std::size_t>(c)];
+      reach += weight > 0.0 ? weight * source.high[c] : weight * source.low[c];
+    }
+    if (reach <= candidate.thickness) continue;
+    bool lost_furthest = false;
+    std::vector<std::int32_t>& set = source.outside_set;
+    for (std::size_t i = 0; i < set.size();) {
+      const std::int32_t index = set[i];
+      const double height = distance(candidate, index);
+      if (height > candidate.thickness) {
+        add_outside(candidate, index, height);
+        lost_furthest = lost_furthest || index == source.furthest;
+        set[i] = set.back();
+        set.pop_back();
+      } else {
+        ++i;
+      }
+    }
+    if (set.empty()) {
+      --outside_facets_;
+      source.furthest = -1;
+      source.furthest_distance = 0.0;
+    } else if (lost_furthest) {
+      source.furthest_distance = -INFINITY;
+      for (std::int32_t index : set) {
+        const double height = distance(source, index);
+        if (height > source.furthest_distance) {
+          source.furthest_distance = height;
+          source.furthest = index;
+        }
+      }
+    }
+  }
+  if (candidate.outside_set.empty()) return false;
+  ++outside_facets_;
+  queue_.emplace_back(slot, candidate.generation);
+  return true;
+}
+
+// pqh-heap: entries of released (or recycled) slots are stale and skipped.
+template <int D>
+std::int32_t Engine<D>::nearest_by_heap() {
+  const auto later = [](const HeapEntry& a, const HeapEntry& b) {
+    return a.offset > b.offset || (a.offset == b.offset && a.slot > b.slot);
+  };
+  while (!heap_.empty()) {
+    const HeapEntry& top = heap_.front();
+    if (arena_[top.slot].live && arena_[top.slot].generation == top.generation) return top.slot;
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    heap_.pop_back();
+  }
+  return nearest_by_scan();
+}
+
+template <int D>
+void Engine<D>::add_facet_counts(std::int32_t slot) {
+  const FacetRecord<D>& facet = arena_[slot];
+  if (facet.offset <= 0.0) ++nonpositive_facets_;
+  if (!facet.outside_set.empty()) {
+    ++outside_facets_;
+    queue_.emplace_back(slot, facet.generation);
+  }
+  if (heap_active_) {
+    heap_.push_back({facet.offset, slot, facet.generation});
+    std::push_heap(heap_.begin(), heap_.end(), [](const HeapEntry& a, const HeapEntry& b) {
+      return a.offset > b.offset || (a.offset == b.offset && a.slot > b.slot);
+    });
+  }
+  // Keep the queue's dead prefix from growing without bound.
+  if (queue_head_ > 4096 && queue_head_ * 2 > queue_.size()) {
+    queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(queue_head_));
+    queue_head_ = 0;
+  }
+}
+
+template <int D>
+void Engine<D>::remove_facet_counts(std::int32_t slot) {
+  const FacetRecord<D>& facet = arena_[slot];
+  if (facet.offset <= 0.0) --nonpositive_facets_;
+  if (!facet.outside_set.empty()) --outside_facets_;
+}
+
+template <int D>
+double Engine<D>::unscale(double value) const {
+  return std::ldexp(value, input_.exponent);
+}
+
+template <int D>
+Facet Engine<D>::export_facet(std::int32_t slot) const {
+  const FacetRecord<D>& record = arena_[slot];
+  Facet facet;
+  facet.vertices.assign(record.vertices.begin(), record.vertices.end());
+  facet.normal = Eigen::Map<const Eigen::VectorXd>(record.normal.data(), D);
+  facet.offset = unscale(record.offset);
+  facet.outside_set = record.outside_set;
+  return facet;
+}
+
+template <int D>
+std::vector<Facet> Engine<D>::export_hull(bool with_links) const {
+  std::vector<std::int32_t> index(static_cast<std::size_t>(arena_.slots()), -1);
+  std::vector<Facet> hull;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (!arena_[slot].live) continue;
+    index[static_cast<std::size_t>(slot)] = static_cast<std::int32_t>(hull.size());
+    hull.push_back(export_facet(slot));
+  }
+  if (with_links) {
+    std::size_t k = 0;
+    for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+      if (!arena_[slot].live) continue;
+      for (std::int32_t next : arena_[slot].neighbours) {
+        hull[k].neighbours.push_back(next >= 0 ? index[static_cast<std::size_t>(next)] : -1);
+      }
+      ++k;
+    }
+  }
+  return hull;
+}
+
+template <int D>
+std::vector<Facet> Engine<D>::facets() const {
+  return export_hull(true);
+}
+
+// Rounding in a facet's offset. Its normal is the last column of a backward-stable QR of edges
+// that carry about eps of rounding, so it tilts by at most about eps / min_height (min_height: the
+// thinnest height of the facet's simplex, from the same QR). The hyperplane still passes through
+// its vertices, so the tilt moves the origin's offset by tilt * |vertex - foot|, where the foot
+// (offset * normal) is the origin's projection and |vertex - foot|^2 = |vertex|^2 - offset^2.
+template <int D>
+double Engine<D>::nearest_error(std::int32_t slot) const {
+  const FacetRecord<D>& facet = arena_[slot];
+  std::array<const double*, D> corners{};
+  double lever2 = 0.0;
+  for (int i = 0; i < D; ++i) {
+    corners[static_cast<std::size_t>(i)] = point(facet.vertices[static_cast<std::size_t>(i)]);
+    const double* p = corners[static_cast<std::size_t>(i)];
+    lever2 = std::max(lever2, dot<D>(p, p) - facet.offset * facet.offset);
+  }
+  const Plane<D> plane = plane_through<D>(corners, interior_.data());
+  if (!(plane.min_height > 0.0)) return std::numeric_limits<double>::infinity();
+  return eps_ * (1.0 + std::sqrt(std::max(lever2, 0.0)) / plane.min_height);
+}
+
+// Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in
+// the facet, else the nearest vertex's distance. Both are >= |offset|, so facets taken in order of
+// |offset| stop as soon as |offset| exceeds the best value found.
+template <int D>
+double Engine<D>::definition4(std::int32_t& best_facet) const {
+  std::vector<std::pair<double, std::int32_t>> candidates;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (arena_[slot].live && arena_[slot].offset < 0.0) candidates.emplace_back(-arena_[slot].offset, slot);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [magnitude, slot] : candidates) {
+    if (magnitude >= best) break;
+    const FacetRecord<D>& facet = arena_[slot];
+    // Barycentric coordinates of the foot offset * normal, from the normal equations of its edge
+    // expansion (the foot lies in the facet's hyperplane): a diagnostic, so their squared
+    // conditioning is acceptable.
+    double edges[D - 1][D];
+    double foot[D];
+    const double* base = point(facet.vertices[0]);
+    for (int r = 0; r < D; ++r) {
+      foot[r] = facet.offset * facet.normal[static_cast<std::size_t>(r)] - base[r];
+      for (int c = 1; c < D; ++c) edges[c - 1][r] = point(facet.vertices[static_cast<std::size_t>(c)])[r] - base[r];
+    }
+    double gram[D - 1][D - 1];
+    double lambda[D - 1];
+    for (int i = 0; i < D - 1; ++i) {
+      lambda[i] = dot<D>(edges[i], foot);
+      for (int j = 0; j < D - 1; ++j) gram[i][j] = dot<D>(edges[i], edges[j]);
+    }
+    bool inside = solve_in_place<D - 1>(gram, lambda);
+    double lambda0 = 1.0;
+    for (int i = 0; i < D - 1; ++i) {
+      lambda0 -= lambda[i];
+      inside = inside && lambda[i] >= -kBarycentricTolerance;
+    }
+    inside = inside && lambda0 >= -kBarycentricTolerance;
+    double value;
+    if (inside) {
+      value = magnitude;
+    } else {
+      value = std::numeric_limits<double>::infinity();
+      for (std::int32_t vertex : facet.vertices) {
+        const double* p = point(vertex);
+        value = std::min(value, std::sqrt(dot<D>(p, p)));
+      }
+    }
+    if (value < best) {
+      best = value;
+      best_facet = slot;
+    }
+  }
+  return best;
+}
+
+template class Engine<2>;
+template class Engine<3>;
+template class Engine<4>;
+template class Engine<5>;
+template class Engine<6>;
+template class Engine<7>;
+template class Engine<8>;
+
+}  // namespace pqh::hull

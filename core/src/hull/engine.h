@@ -1,0 +1,170 @@
+#pragma once
+// The d-dimensional QuickHull engine behind quality(), with the three expansion policies of
+// DESIGN.md. One Engine<D> per run; D (2..8) is a template parameter so distance tests unroll.
+// The member functions live in initial_simplex.h, expand.h and engine.cpp (which instantiates
+// Engine<2> .. Engine<8>).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "arena.h"
+#include "pqh/quality.h"
+
+namespace pqh::hull {
+
+/// Tolerances of one run, in the units of the scaled points (s in [1, 2)).
+struct Tolerances {
+  double scale{1.0};              ///< s = max |p_ij| of the scaled points
+  double coplanar{0.0};           ///< eps = rounding_factor * d * u * s
+  double degenerate_height{0.0};  ///< Options::degenerate_height_factor * s
+  double flat_check{0.0};         ///< simplex height under which affine_rank() decides flatness
+};
+
+struct EngineInput {
+  const Points* scaled{nullptr};    ///< the points times 2^-exponent
+  const Points* original{nullptr};  ///< as given, for the observer
+  int exponent{0};
+  Tolerances tolerances;
+  Options options;
+  Algorithm algorithm{Algorithm::pqh};
+  Observer* observer{nullptr};
+};
+
+/// How a run ended. Facets and distances are in the caller's units (scaled back).
+struct EngineOutput {
+  enum class Ending { inside, outside, flat, failure };
+  Ending ending{Ending::failure};
+  Status status{Status::ok};
+  std::string message;
+  int simplex_rank{0};       ///< flat: the rank the initial simplex reached
+  Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
+  double nearest_error{0.0};  ///< bound on the rounding in nearest.offset (tilt of its normal)
+  double absorbed_loss{0.0};  ///< how far the absorption rule may have moved the hull inward
+  double dropped_loss{0.0};   ///< the largest distance beyond a facet of a point dropped as coplanar
+  double definition4_distance{0.0};
+  Stats stats;
+  std::vector<Facet> hull;   ///< filled when Options::keep_hull
+};
+
+template <int D>
+class Engine final : public PartialHull {
+ public:
+  explicit Engine(const EngineInput& input);
+  EngineOutput run();
+
+  [[nodiscard]] const Points& points() const override { return *input_.original; }
+  [[nodiscard]] std::vector<Facet> facets() const override;
+
+ private:
+  struct HorizonRidge {
+    std::int32_t visible;  ///< the visible facet
+    int slot;              ///< the ridge is opposite visible.vertices[slot]
+    std::int32_t beyond;   ///< the facet across it, not visible
+  };
+  struct SubRidge {
+    std::array<std::int32_t, (D > 2 ? D - 2 : 1)> key;  ///< sorted vertices, the apex left out
+    std::int32_t facet;  ///< the horizon ridge's index in horizon_
+    int slot;
+    bool operator<(const SubRidge& other) const { return key < other.key; }
+  };
+
+  // initial_simplex.h
+  bool build_initial_simplex(EngineOutput& output);
+  void partition_all();
+  // expand.h
+  bool expand(std::int32_t facet, EngineOutput& output);
+  void grow_visible(std::int32_t apex);
+  bool build_horizon(std::int32_t apex);
+  bool pair_by_hash();
+  bool build_cone(std::int32_t apex, EngineOutput& output);
+  void partition_visible(std::int32_t apex);
+  // engine.cpp
+  std::int32_t quickhull_select();
+  std::int32_t nearest_by_scan() const;
+  std::int32_t nearest_by_heap();
+  bool collect_beyond(std::int32_t slot);
+  void add_facet_counts(std::int32_t slot);
+  void remove_facet_counts(std::int32_t slot);
+  void queue_if_outside(std::int32_t slot);
+  [[nodiscard]] Facet export_facet(std::int32_t slot) const;
+  [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
+  [[nodiscard]] double nearest_error(std::int32_t slot) const;
+  [[nodiscard]] double definition4(std::int32_t& facet) const;
+
+  [[nodiscard]] const double* point(std::int32_t index) const {
+    return points_ + static_cast<std::ptrdiff_t>(D) * index;
+  }
+  void add_outside(FacetRecord<D>& facet, std::int32_t index, double height) {
+    facet.outside_set.push_back(index);
+    if (height > facet.furthest_distance) {
+      facet.furthest_distance = height;
+      facet.furthest = index;
+    }
+    const double* p = point(index);
+    for (int c = 0; c < D; ++c) {
+      facet.low[c] = p[c] < facet.low[c] ? p[c] : facet.low[c];
+      facet.high[c] = p[c] > facet.high[c] ? p[c] : facet.high[c];
+    }
+  }
+  double distance(const FacetRecord<D>& facet, std::int32_t index) {
+    ++stats_.distance_tests;
+    return dot<D>(facet.normal.data(), point(index)) - facet.offset;
+  }
+  [[nodiscard]] double unscale(double value) const;
+  void set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const;
+  /// Assigns a point to the first facet of `targets` it lies beyond (by more than that facet's
+  /// thickness), or drops it, recording how far beyond a facet a dropped point was.
+  template <typename Targets>
+  void assign(std::int32_t index, const Targets& targets);
+
+  EngineInput input_;
+  const double* points_;
+  std::int32_t n_;
+  double eps_;
+  FacetArena<D> arena_;
+  Vector<D> interior_{};  ///< the initial simplex's centroid: inside every later hull
+  Stats stats_;
+  double absorbed_loss_{0.0};
+  double dropped_loss_{0.0};
+  double lever_factor_{0.0};  ///< 2 sqrt(d): the longest distance between points, in units of s
+  std::uint32_t stamp_{0};
+  std::int64_t nonpositive_facets_{0};  ///< live facets with offset <= 0 (Lemma 1's loop, lines 4-8)
+  std::int64_t outside_facets_{0};      ///< live facets with a non-empty outside set
+  // QuickHull's selection: facets with outside points in creation order (slot, generation).
+  std::vector<std::pair<std::int32_t, std::uint32_t>> queue_;
+  std::size_t queue_head_{0};
+  // pqh-heap: (offset, slot, generation), a min-heap on (offset, slot), built at the first switch.
+  struct HeapEntry {
+    double offset;
+    std::int32_t slot;
+    std::uint32_t generation;
+  };
+  std::vector<HeapEntry> heap_;
+  bool heap_active_{false};
+  // Scratch of one expansion, kept between expansions so they allocate nothing once warm.
+  std::vector<std::int32_t> visible_;
+  std::size_t visible_head_{0};
+  std::vector<HorizonRidge> horizon_;
+  std::vector<std::uint32_t> ridge_begin_;  ///< horizon_ range of each visible_ entry, plus the end
+  std::vector<Plane<D>> planes_;
+  std::vector<std::int32_t> cone_;
+  struct ConePlane {
+    Vector<D> normal;
+    double offset;
+    double thickness;
+  };
+  std::vector<ConePlane> cone_planes_;
+  std::vector<SubRidge> sub_ridges_;
+  std::vector<std::pair<SubRidge, SubRidge>> pairs_;  ///< sub-ridges shared by two new facets
+  struct HashSlot {
+    std::uint32_t stamp;
+    std::uint32_t count;
+    std::uint32_t entry;  ///< index into sub_ridges_
+  };
+  std::vector<HashSlot> table_;
+  std::uint32_t table_stamp_{0};
+  bool pinched_{false};
+};
+
+}  // namespace pqh::hull

@@ -1,0 +1,314 @@
+#pragma once
+// One QuickHull expansion (Algorithm 1, line 15): the facets visible from the apex, their horizon,
+// the cone of new facets from the apex over the horizon ridges, and the partition of the visible
+// facets' outside sets among the new facets. Included by engine.cpp only.
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine.h"
+
+namespace pqh::hull {
+
+template <int D>
+bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
+  const std::int32_t apex = arena_[facet].furthest;
+  ++stamp_;
+  visible_.clear();
+  visible_head_ = 0;
+  FacetRecord<D>& start = arena_[facet];
+  start.mark = stamp_;
+  start.visible = true;
+  start.apex_distance = start.furthest_distance;
+  visible_.push_back(facet);
+  // Each round either settles the horizon or absorbs at least one more facet, so at most
+  // live_count rounds run.
+  do {
+    grow_visible(apex);
+  } while (build_horizon(apex));
+  if (horizon_.empty() || !build_cone(apex, output)) {
+    output.ending = EngineOutput::Ending::failure;
+    output.status = Status::numerical_failure;
+    if (output.message.empty()) {
+      output.message = "the facets visible from point " + std::to_string(apex) +
+                       " have no horizon: the hull is numerically inconsistent";
+    }
+    return false;
+  }
+  partition_visible(apex);
+  for (std::int32_t slot : visible_) {
+    remove_facet_counts(slot);
+    arena_.release(slot);
+  }
+  for (std::int32_t slot : cone_) add_facet_counts(slot);
+  ++stats_.points_added;
+  ++stats_.iterations;
+  return true;
+}
+
+// Breadth-first search from the facets found visible so far. A facet is visible when the apex lies
+// beyond it by more than its thickness: a coplanar neighbour stays, and the new facet through the
+// shared ridge lies within that thickness of its hyperplane.
+template <int D>
+void Engine<D>::grow_visible(std::int32_t apex) {
+  while (visible_head_ < visible_.size()) {
+    const std::int32_t slot = visible_[visible_head_++];
+    for (int i = 0; i < D; ++i) {
+      const std::int32_t next = arena_[slot].neighbours[static_cast<std::size_t>(i)];
+      FacetRecord<D>& neighbour = arena_[next];
+      if (neighbour.mark == stamp_) continue;
+      neighbour.mark = stamp_;
+      neighbour.apex_distance = distance(neighbour, apex);
+      neighbour.visible = neighbour.apex_distance > neighbour.thickness;
+      if (neighbour.visible) {
+        visible_.push_back(next);
+      } else if (neighbour.apex_distance > eps_) {
+        // Beyond a thick facet, but within its thickness: the hull misses the apex by that much.
+        dropped_loss_ = std::max(dropped_loss_, neighbour.apex_distance);
+      }
+    }
+  }
+}
+
+// Collects the horizon ridges and the hyperplane of each new facet. Returns true when it absorbed
+// a facet, so the caller grows the visible set again.
+//
+// The rule for ill-conditioned facets: a new facet whose apex lies within degenerate_height of its
+// ridge's affine hull gets a normal tilted by rounding (~ eps * edge / height). When the apex is
+// also coplanar with the non-visible facet N beyond that ridge (within N's thickness), N is made
+// visible ("absorbed", like qhull's merge of a coplanar horizon facet) and the bad facet is never
+// built: coning over N's region from a point in N's hyperplane keeps N's vertices on the hull, so
+// the hull moves by at most N's thickness, which goes into the error bound. The case that forced
+// the rule is nearly adjacent points, `rbox 30 D6 C2,1e-13`: each random point comes with two
+// companions within 1e-13, and a facet through two companions has a 1e-13 edge whose normal would
+// be meaningless (qhull itself fails there with QH6271). An apex clearly below N is not absorbed:
+// coning over N's ridges from below its hyperplane leaves N's far vertices outside the new hull,
+// by far more than the apex's depth (bar grasp 182 with k = 32 edges: 8e-9 deep, 1.8e-5 out). The
+// thin facet is built then, with the thickness its conditioning gives it (set_plane).
+template <int D>
+bool Engine<D>::build_horizon(std::int32_t apex) {
+  horizon_.clear();
+  planes_.clear();
+  ridge_begin_.clear();
+  for (std::int32_t slot : visible_) {
+    ridge_begin_.push_back(static_cast<std::uint32_t>(horizon_.size()));
+    for (int i = 0; i < D; ++i) {
+      const std::int32_t next = arena_[slot].neighbours[static_cast<std::size_t>(i)];
+      if (!arena_[next].visible) horizon_.push_back({slot, i, next});
+    }
+  }
+  ridge_begin_.push_back(static_cast<std::uint32_t>(horizon_.size()));
+  const double degenerate = input_.tolerances.degenerate_height;
+  bool absorbed = false;
+  const auto absorb = [&](std::int32_t slot) {
+    FacetRecord<D>& beyond = arena_[slot];
+    if (beyond.visible || beyond.apex_distance < -beyond.thickness) return false;
+    beyond.visible = true;
+    visible_.push_back(slot);
+    absorbed_loss_ = std::max(absorbed_loss_, beyond.thickness);
+    absorbed = true;
+    return true;
+  };
+  for (const HorizonRidge& ridge : horizon_) {
+    const FacetRecord<D>& visible = arena_[ridge.visible];
+    std::array<const double*, D> corners{};
+    int m = 0;
+    for (int j = 0; j < D; ++j) {
+      if (j != ridge.slot) corners[static_cast<std::size_t>(m++)] = point(visible.vertices[static_cast<std::size_t>(j)]);
+    }
+    corners[D - 1] = point(apex);
+    planes_.push_back(plane_through<D>(corners, interior_.data()));
+    if (planes_.back().apex_height < degenerate) absorb(ridge.beyond);
+  }
+  if (absorbed) return true;
+  // The cone's sub-ridges (each new facet's ridges through the apex), keyed on their other
+  // vertices: on a closed horizon each occurs exactly twice. More means the visible region is
+  // pinched there, which happens when the apex is coplanar with facets beyond the horizon (a
+  // grasp's ellipse of wrenches, e.g. bar grasp 170 with k = 32): absorbing the coplanar ones
+  // removes the pinch.
+  sub_ridges_.clear();
+  for (std::size_t k = 0; k < horizon_.size(); ++k) {
+    const HorizonRidge& ridge = horizon_[k];
+    const FacetRecord<D>& visible = arena_[ridge.visible];
+    for (int j = 0; j < D; ++j) {
+      if (j == ridge.slot) continue;
+      SubRidge sub{};
+      int m = 0;
+      for (int v = 0; v < D; ++v) {
+        if (v != j && v != ridge.slot) sub.key[static_cast<std::size_t>(m++)] = visible.vertices[static_cast<std::size_t>(v)];
+      }
+      for (int a = 1; a < m; ++a) {  // insertion sort: at most 6 keys
+        for (int b = a; b > 0 && sub.key[static_cast<std::size_t>(b - 1)] > sub.key[static_cast<std::size_t>(b)]; --b) {
+          std::swap(sub.key[static_cast<std::size_t>(b - 1)], sub.key[static_cast<std::size_t>(b)]);
+        }
+      }
+      sub.facet = static_cast<std::int32_t>(k);
+      sub.slot = j;
+      sub_ridges_.push_back(sub);
+    }
+  }
+  pinched_ = false;
+  if (pair_by_hash()) return false;
+  // A key seen other than twice: sort to find the groups, and absorb what can be absorbed.
+  std::sort(sub_ridges_.begin(), sub_ridges_.end());
+  for (std::size_t i = 0; i < sub_ridges_.size();) {
+    std::size_t end = i + 1;
+    while (end < sub_ridges_.size() && sub_ridges_[end].key == sub_ridges_[i].key) ++end;
+    if (end - i != 2) {
+      bool repaired = false;
+      for (std::size_t j = i; j < end; ++j) {
+        repaired = absorb(horizon_[static_cast<std::size_t>(sub_ridges_[j].facet)].beyond) || repaired;
+      }
+      pinched_ = pinched_ || !repaired;
+    }
+    i = end;
+  }
+  if (!absorbed) pinched_ = true;  // a bad key that absorbed nothing cannot be coned
+  return absorbed;
+}
+
+// Pairs the sub-ridges through a hash table on their keys (stamped slots, so nothing is cleared
+// between expansions). Returns false when some key occurs other than exactly twice.
+template <int D>
+bool Engine<D>::pair_by_hash() {
+  std::size_t capacity = 16;
+  while (capacity < 2 * sub_ridges_.size()) capacity *= 2;
+  if (table_.size() < capacity) {
+    table_.assign(capacity, HashSlot{});
+    table_stamp_ = 0;
+  }
+  capacity = table_.size();
+  ++table_stamp_;
+  const std::size_t mask = capacity - 1;
+  pairs_.clear();
+  std::size_t open = 0;
+  for (std::size_t i = 0; i < sub_ridges_.size(); ++i) {
+    const SubRidge& sub = sub_ridges_[i];
+    std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
+    for (std::int32_t v : sub.key) hash = (hash ^ static_cast<std::uint32_t>(v)) * 0xff51afd7ed558ccdULL;
+    std::size_t at = static_cast<std::size_t>(hash ^ (hash >> 29)) & mask;
+    for (;; at = (at + 1) & mask) {
+      HashSlot& slot = table_[at];
+      if (slot.stamp != table_stamp_) {
+        slot = {table_stamp_, 1, static_cast<std::uint32_t>(i)};
+        ++open;
+        break;
+      }
+      if (sub_ridges_[slot.entry].key == sub.key) {
+        if (++slot.count != 2) return false;
+        pairs_.emplace_back(sub_ridges_[slot.entry], sub);
+        --open;
+        break;
+      }
+    }
+  }
+  return open == 0;
+}
+
+// The cone: one new facet per horizon ridge, linked across the ridge to the facet beyond it and,
+// across each sub-ridge through the apex, to the other new facet sharing it (paired in
+// build_horizon).
+template <int D>
+bool Engine<D>::build_cone(std::int32_t apex, EngineOutput& output) {
+  if (pinched_) {
+    output.message = "the horizon of point " + std::to_string(apex) +
+                     " is not a closed ridge cycle (a pinched visible region)";
+    return false;
+  }
+  arena_.reserve_for(horizon_.size());
+  cone_.clear();
+  for (std::size_t k = 0; k < horizon_.size(); ++k) {
+    const HorizonRidge& ridge = horizon_[k];
+    const std::int32_t slot = arena_.allocate();
+    FacetRecord<D>& facet = arena_[slot];
+    const FacetRecord<D>& visible = arena_[ridge.visible];
+    const auto ridge_slot = static_cast<std::size_t>(ridge.slot);
+    facet.vertices = visible.vertices;
+    facet.vertices[ridge_slot] = apex;
+    facet.neighbours.fill(-1);
+    facet.neighbours[ridge_slot] = ridge.beyond;
+    set_plane(facet, planes_[k]);
+    facet.mark = stamp_;
+    facet.visible = false;
+    FacetRecord<D>& beyond = arena_[ridge.beyond];
+    bool linked = false;
+    for (std::int32_t& link : beyond.neighbours) {
+      if (link == ridge.visible) {
+        link = slot;
+        linked = true;
+        break;
+      }
+    }
+    if (!linked) {
+      output.message = "facet " + std::to_string(ridge.beyond) + " lost its link across a horizon ridge";
+      return false;
+    }
+    cone_.push_back(slot);
+  }
+  stats_.hyperplanes_created += static_cast<std::int64_t>(cone_.size());
+  for (const auto& [a, b] : pairs_) {
+    const std::int32_t facet_a = cone_[static_cast<std::size_t>(a.facet)];
+    const std::int32_t facet_b = cone_[static_cast<std::size_t>(b.facet)];
+    arena_[facet_a].neighbours[static_cast<std::size_t>(a.slot)] = facet_b;
+    arena_[facet_b].neighbours[static_cast<std::size_t>(b.slot)] = facet_a;
+  }
+  return true;
+}
+
+// Only the points of the visible facets' outside sets can lie beyond a new facet (a point beyond
+// the new hull and beyond a visible facet is beyond one of the new facets: the segment from just
+// inside that facet to the point leaves the new hull through the cone). Each goes to the first new
+// facet it is beyond; the others are now inside and dropped for good.
+//
+// A point of a visible facet's set most likely lies beyond a new facet built on one of that facet's
+// own horizon ridges (a contiguous run of the cone), so those are tried first.
+template <int D>
+void Engine<D>::partition_visible(std::int32_t apex) {
+  // The cone's hyperplanes, copied side by side: the loop below is the engine's hottest.
+  cone_planes_.clear();
+  for (std::int32_t slot : cone_) {
+    const FacetRecord<D>& facet = arena_[slot];
+    ConePlane plane;
+    for (int c = 0; c < D; ++c) plane.normal[static_cast<std::size_t>(c)] = facet.normal[static_cast<std::size_t>(c)];
+    plane.offset = facet.offset;
+    plane.thickness = facet.thickness;
+    cone_planes_.push_back(plane);
+  }
+  const auto cone_size = static_cast<std::uint32_t>(cone_.size());
+  std::int64_t tests = 0;
+  for (std::size_t v = 0; v < visible_.size(); ++v) {
+    const std::uint32_t begin = ridge_begin_[v];
+    const std::uint32_t end = ridge_begin_[v + 1];
+    for (std::int32_t index : arena_[visible_[v]].outside_set) {
+      if (index == apex) continue;
+      const double* p = point(index);
+      double nearest_miss = 0.0;
+      std::uint32_t hit = cone_size;
+      double hit_height = 0.0;
+      const auto scan = [&](std::uint32_t from, std::uint32_t to) {
+        for (std::uint32_t k = from; k < to; ++k) {
+          const ConePlane& plane = cone_planes_[k];
+          const double height = dot<D>(plane.normal.data(), p) - plane.offset;
+          ++tests;
+          if (height > plane.thickness) {
+            hit = k;
+            hit_height = height;
+            return true;
+          }
+          nearest_miss = std::max(nearest_miss, height);
+        }
+        return false;
+      };
+      // This facet's own cone facets first, then the rest of the cone.
+      if (!scan(begin, end) && !scan(0, begin)) scan(end, cone_size);
+      if (hit < cone_size) {
+        add_outside(arena_[cone_[hit]], index, hit_height);
+      } else {
+        dropped_loss_ = std::max(dropped_loss_, nearest_miss);
+      }
+    }
+  }
+  stats_.distance_tests += tests;
+}
+
+}  // namespace pqh::hull

@@ -1,0 +1,161 @@
+// quality(): validation, scaling, the hull engine, and the sign convention of DESIGN.md.
+#include "pqh/quality.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "hull/engine.h"
+#include "pqh/min_norm.h"
+
+namespace pqh {
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
+
+hull::EngineOutput run_engine(int d, const hull::EngineInput& input) {
+  switch (d) {
+    case 2: return hull::Engine<2>(input).run();
+    case 3: return hull::Engine<3>(input).run();
+    case 4: return hull::Engine<4>(input).run();
+    case 5: return hull::Engine<5>(input).run();
+    case 6: return hull::Engine<6>(input).run();
+    case 7: return hull::Engine<7>(input).run();
+    default: return hull::Engine<8>(input).run();
+  }
+}
+
+void take_witness(const MinNormResult& nearest, Result& result) {
+  result.witness_indices = nearest.indices;
+  result.witness_weights = nearest.weights;
+}
+
+// The origin lies in the flat hull when its distance is within the min-norm error bound plus the
+// flatness threshold (the points may stick out of their flat by that much).
+void flat_result(const Points& points, double flat_thickness, Result& result) {
+  const int rank = affine_rank(points);
+  const MinNormResult nearest = min_norm_point(points);
+  result.status = Status::not_full_dimensional;
+  result.message = "the points span an affine flat of rank " + std::to_string(rank) + " < d = " +
+                   std::to_string(points.rows());
+  if (nearest.status != Status::ok) {
+    result.status = nearest.status;
+    result.message = "min-norm point of a flat set: " + nearest.message;
+    return;
+  }
+  result.error_bound = nearest.error_bound + flat_thickness;
+  if (nearest.distance <= result.error_bound) {
+    result.quality = 0.0;
+  } else {
+    result.quality = -nearest.distance;
+    take_witness(nearest, result);
+  }
+  result.definition4_distance = nearest.distance;
+  result.stats.distance_tests += nearest.distance_tests;
+}
+
+}  // namespace
+
+Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
+  const auto start = std::chrono::steady_clock::now();
+  Result result;
+  result.algorithm = algorithm;
+  result.dimension = static_cast<int>(points.rows());
+  result.points = points.cols();
+  const auto finish = [&result, start]() -> Result {
+    result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(result);
+  };
+  if (algorithm == Algorithm::qhull) {
+    result.status = Status::invalid_input;
+    result.message = "algorithm qhull is the peer, not the core: call pqh::qhull_quality() "
+                     "(tools/peer/qhull_peer.h) or `pqh quality --algorithm qhull`";
+    return finish();
+  }
+  const Outcome valid = validate_points(points);
+  if (!valid.is_ok()) {
+    result.status = valid.status;
+    result.message = valid.message;
+    return finish();
+  }
+  const int d = result.dimension;
+  const double s = points.cwiseAbs().maxCoeff();
+  if (s == 0.0) {
+    result.status = Status::not_full_dimensional;
+    result.message = "every point is the origin: the hull is the single point 0";
+    return finish();
+  }
+  // Scaling by a power of two is exact and puts s in [1, 2), so no squared norm or hyperplane
+  // product over- or underflows at 1e+-150; every tolerance is relative to s.
+  const int exponent = std::ilogb(s);
+  const Points scaled = points.unaryExpr([exponent](double v) { return std::ldexp(v, -exponent); });
+  const double scale = std::ldexp(s, -exponent);
+  const double n_or_d = static_cast<double>(std::max<std::int64_t>(points.cols(), d));
+
+  hull::EngineInput input;
+  input.scaled = &scaled;
+  input.original = &points;
+  input.exponent = exponent;
+  input.tolerances.scale = scale;
+  input.tolerances.coplanar = options.rounding_factor * d * kUnitRoundoff * scale;
+  input.tolerances.degenerate_height = options.degenerate_height_factor * scale;
+  input.tolerances.flat_check = options.flat_check_factor * n_or_d * kUnitRoundoff * scale;
+  input.options = options;
+  input.algorithm = algorithm;
+  input.observer = observer;
+  hull::EngineOutput run = run_engine(d, input);
+  result.stats = run.stats;
+  const double coplanar = std::ldexp(input.tolerances.coplanar, exponent);
+
+  using Ending = hull::EngineOutput::Ending;
+  switch (run.ending) {
+    case Ending::failure:
+      result.status = run.status;
+      result.message = run.message;
+      return finish();
+    case Ending::flat: {
+      const double thickness = std::max(coplanar, AffineRankOptions{}.rounding_factor * n_or_d *
+                                                      kUnitRoundoff * std::ldexp(scale, exponent));
+      flat_result(points, thickness, result);
+      return finish();
+    }
+    case Ending::inside:
+      // Points within a facet's thickness (>= eps) were never added, so the exact hull may reach
+      // as far as the furthest of them; then the rounding of the Lemma 2 facet's offset and
+      // whatever the absorption rule gave up.
+      result.quality = run.nearest.offset;
+      result.error_bound = std::max(coplanar, run.dropped_loss) + run.nearest_error + run.absorbed_loss;
+      result.definition4_distance = run.nearest.offset;
+      break;
+    case Ending::outside: {
+      // The true outside distance is the min-norm point's (DESIGN.md), not a facet offset.
+      const MinNormResult nearest = min_norm_point(points);
+      result.stats.distance_tests += nearest.distance_tests;
+      if (nearest.status != Status::ok) {
+        result.status = nearest.status;
+        result.message = "min-norm point: " + nearest.message;
+        return finish();
+      }
+      result.quality = -nearest.distance;
+      result.error_bound = nearest.error_bound;
+      result.definition4_distance = run.definition4_distance;
+      take_witness(nearest, result);
+      break;
+    }
+  }
+  result.nearest_facet = run.nearest.vertices;
+  result.nearest_normal = run.nearest.normal;
+  result.nearest_offset = run.nearest.offset;
+  // On the boundary within the error bound: report 0, not force closure (DESIGN.md). The 0 is
+  // within |quality| + error_bound <= 2 * error_bound of the exact value.
+  if (std::abs(result.quality) <= result.error_bound) {
+    result.quality = 0.0;
+    result.error_bound *= 2.0;
+  }
+  result.force_closure = result.quality > 0.0;
+  if (options.keep_hull) result.hull = std::move(run.hull);
+  return finish();
+}
+
+}  // namespace pqh
