@@ -1,8 +1,10 @@
 # libFuzzer targets. With the fuzz preset (clang, PQH_LIBFUZZER=ON) each links libFuzzer; otherwise
 # each links replay_main.cpp, so gcc, gdb and valgrind run every corpus file and ctest replays them.
-add_library(pqh_fuzz_support STATIC codec.cpp degeneracy.cpp)
+set(PQH_FUZZ_ENGINE_FLAGS "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
+
+add_library(pqh_fuzz_support STATIC codec.cpp degeneracy.cpp differential.cpp)
 target_include_directories(pqh_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pqh_fuzz_support PUBLIC pqh_core PRIVATE pqh_warnings)
+target_link_libraries(pqh_fuzz_support PUBLIC pqh_core pqh_oracle PRIVATE pqh_warnings)
 if(NOT PQH_LIBFUZZER)
   add_library(pqh_fuzz_replay STATIC replay_main.cpp)
   target_link_libraries(pqh_fuzz_replay PRIVATE pqh_warnings)
@@ -18,7 +20,9 @@ function(pqh_add_fuzzer name)
   endif()
   target_link_libraries(fuzz_${name} PRIVATE pqh_fuzz_support ${ARG_LIBS} pqh_warnings)
   if(PQH_LIBFUZZER)
-    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    # ClusterFuzzLite passes its engine in $LIB_FUZZING_ENGINE; the fuzz preset uses libFuzzer.
+    separate_arguments(engine UNIX_COMMAND "${PQH_FUZZ_ENGINE_FLAGS}")
+    target_link_options(fuzz_${name} PRIVATE ${engine})
   else()
     target_link_libraries(fuzz_${name} PRIVATE pqh_fuzz_replay)
   endif()
@@ -29,3 +33,12 @@ function(pqh_add_fuzzer name)
 endfunction()
 
 pqh_add_fuzzer(parse LIBS pqh_io)
+pqh_add_fuzzer(quality_diff DEGENERACY_MUTATOR)
+pqh_add_fuzzer(lemmas DEGENERACY_MUTATOR)
+pqh_add_fuzzer(grasp_diff)
+
+# Encodes qhull point files as codec.h bytes for the geometric targets' seed corpora.
+if(NOT PQH_LIBFUZZER)
+  add_executable(fuzz_encode_seed encode_seed.cpp)
+  target_link_libraries(fuzz_encode_seed PRIVATE pqh_fuzz_support pqh_warnings)
+endif()

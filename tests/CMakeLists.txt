@@ -4,13 +4,17 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
-# pqh_add_test(name source... LIBS lib...): one GoogleTest executable registered test by test.
+# pqh_add_test(name source... LIBS lib... [LABEL label] [ENVIRONMENT var=value...]): one GoogleTest
+# executable, registered test by test.
 function(pqh_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS;ENVIRONMENT" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pqh_warnings)
   target_compile_definitions(${name} PRIVATE PQH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABEL}" ENVIRONMENT "${ARG_ENVIRONMENT}")
 endfunction()
 
 # pqh_add_tests_in(folder LIBS ...): every *_test.cpp in a folder becomes one test executable named
@@ -26,6 +30,9 @@ endfunction()
 
 pqh_add_tests_in(core LIBS pqh_core pqh_qhull_peer)
 pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
+if(TARGET pqh_fuzz_support)
+  pqh_add_tests_in(fuzz LIBS pqh_fuzz_support)
+endif()
 add_subdirectory(tools)
 add_subdirectory(properties)
 add_subdirectory(consumer)

@@ -1,0 +1,109 @@
+// Fuzz target `lemmas`: watches PQH's run through the observer hook and checks the paper's lemmas
+// exactly while it is under way (Sec. IV-B):
+// - Lemma 1, at the switch: the origin is strictly inside the partial hull, i.e. every partial
+//   facet's exact offset is positive (exact orientation signs, no rounding);
+// - Lemma 2, at termination: the stopping facet supports every input point and sits at the exact
+//   nearest distance (the oracle's verify() and compare());
+// - the partial hull's inscribed-ball bound (its smallest facet offset) never decreases after the
+//   switch and never exceeds the exact Q.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "codec.h"
+#include "differential.h"
+#include "pqh/oracle.h"
+#include "pqh/quality.h"
+
+namespace {
+
+using namespace pqh;
+
+// The exact side of `point` relative to the hyperplane through the facet's vertices:
+// orientation(v_1, ..., v_d, point), +1/-1, or 0 on the hyperplane.
+int exact_side(const Points& points, const Facet& facet, const Eigen::VectorXd& point) {
+  const auto d = points.rows();
+  Points simplex(d, d + 1);
+  for (Eigen::Index i = 0; i < d; ++i) simplex.col(i) = points.col(facet.vertices[static_cast<std::size_t>(i)]);
+  simplex.col(d) = point;
+  return oracle::exact_orientation(simplex);
+}
+
+class LemmaWatcher : public Observer {
+ public:
+  explicit LemmaWatcher(const Points& points) : points_(points) {}
+
+  void on_lemma1_switch(const PartialHull& hull) override {
+    switched_ = true;
+    const std::vector<Facet> facets = hull.facets();
+    const Eigen::VectorXd origin = Eigen::VectorXd::Zero(points_.rows());
+    for (const Facet& facet : facets) {
+      if (facet.vertices.size() != static_cast<std::size_t>(points_.rows())) {
+        fuzz::finding("lemmas", "a partial facet without d vertices", points_);
+      }
+      // The inner side is where the other partial-hull vertices are: any vertex off the plane.
+      int inner = 0;
+      for (const Facet& other : facets) {
+        for (std::int32_t v : other.vertices) {
+          inner = exact_side(points_, facet, points_.col(v));
+          if (inner != 0) break;
+        }
+        if (inner != 0) break;
+      }
+      const int origin_side = exact_side(points_, facet, origin);
+      if (inner == 0 || origin_side != inner) {
+        fuzz::finding("lemmas", "Lemma 1 switch with the origin not strictly inside the partial hull (facet offset " +
+                                    std::to_string(facet.offset) + ")",
+                      points_);
+      }
+    }
+    record(facets);
+  }
+
+  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
+    if (switched_) record(hull.facets());
+  }
+
+  std::vector<double> bounds;
+
+ private:
+  void record(const std::vector<Facet>& facets) {
+    double smallest = INFINITY;
+    for (const Facet& facet : facets) smallest = std::min(smallest, facet.offset);
+    bounds.push_back(smallest);
+  }
+  const Points& points_;
+  bool switched_{false};
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const Points points = fuzz::decode_points(data, size);
+  if (points.cols() < 1 || !validate_points(points).is_ok()) return 0;
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) return 0;
+  const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
+  for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+    LemmaWatcher watcher(points);
+    const Result result = quality(points, algorithm, {}, &watcher);
+    const std::string name(to_string(algorithm));
+    if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
+      fuzz::finding("lemmas", name + " returned " + std::string(to_string(result.status)), points);
+    }
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    if (!agreement.agree) fuzz::finding("lemmas", name + " Lemma 2 answer is not the exact Q: " + agreement.findings[0].message, points);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    if (!verdict.ok) fuzz::finding("lemmas", name + " Lemma 2 facet: " + verdict.findings[0].message, points);
+    for (std::size_t i = 0; i < watcher.bounds.size(); ++i) {
+      if (i > 0 && watcher.bounds[i] < watcher.bounds[i - 1] - result.error_bound) {
+        fuzz::finding("lemmas", name + " inscribed-ball bound decreased", points);
+      }
+      if (watcher.bounds[i] > exact.quality + tolerance + result.error_bound) {
+        fuzz::finding("lemmas", name + " inscribed-ball bound exceeds the exact Q", points);
+      }
+    }
+  }
+  return 0;
+}
