@@ -199,7 +199,11 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   while (true) {
     const std::int32_t most_opposed = scan(q, corral);
     result.distance_tests += n;
+#if PQH_MUTANT_wolfe_stops_early  // mutant: Wolfe stops after its first major cycle
+    if (corral.kkt_bound <= target || result.iterations >= 1) break;
+#else
     if (corral.kkt_bound <= target) break;
+#endif
     // In exact arithmetic n . p_j = n . x on the corral, so a corral member here is rounding.
     if (std::find(corral.indices.begin(), corral.indices.end(), most_opposed) !=
         corral.indices.end()) {

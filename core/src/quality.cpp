@@ -137,7 +137,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
         result.message = "min-norm point: " + nearest.message;
         return finish();
       }
+#if PQH_MUTANT_outside_sign  // mutant: the outside quality with the inside sign
+      result.quality = nearest.distance;
+#else
       result.quality = -nearest.distance;
+#endif
       result.error_bound = nearest.error_bound;
       result.definition4_distance = run.definition4_distance;
       take_witness(nearest, result);

@@ -57,7 +57,11 @@ RC_GTEST_PROP(Quality, InvariantUnderPermutationAndDuplication, ()) {
   const auto n = points.cols();
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
-  const auto shuffled = *rc::gen::shuffle(order);
+  // Fisher-Yates with RapidCheck's choices (this RapidCheck has no gen::shuffle).
+  std::vector<Eigen::Index> shuffled = order;
+  for (std::size_t i = shuffled.size() - 1; i > 0; --i) {
+    std::swap(shuffled[i], shuffled[*rc::gen::inRange<std::size_t>(0, i + 1)]);
+  }
   const int copies = *rc::gen::inRange(0, 4);
   Points other(points.rows(), n + copies);
   for (Eigen::Index j = 0; j < n; ++j) other.col(j) = points.col(shuffled[static_cast<std::size_t>(j)]);

@@ -23,7 +23,11 @@ Engine<D>::Engine(const EngineInput& input)
     : input_(input),
       points_(input.scaled->data()),
       n_(static_cast<std::int32_t>(input.scaled->cols())),
+#if PQH_MUTANT_invert_tolerance  // mutant: the coplanar tolerance with the wrong sign
+      eps_(-input.tolerances.coplanar),
+#else
       eps_(input.tolerances.coplanar),
+#endif
       lever_factor_(2.0 * std::sqrt(static_cast<double>(D))) {}
 
 // A facet's thickness. A backward-stable QR leaves the normal tilted by about eps * l / (s * h)
@@ -86,7 +90,11 @@ EngineOutput Engine<D>::run() {
     // The paper writes `o < 0`, but a zero offset puts the origin on that facet's hyperplane, not
     // inside, and Lemma 1 needs every offset > 0. The count is kept as facets come and go, which
     // decides exactly what the loop over all facets would.
+#if PQH_MUTANT_lemma1_sign  // mutant: the Lemma 1 test inverted (switch while the origin is outside)
+    if (!lemma_policy || nonpositive_facets_ == 0) {
+#else
     if (!lemma_policy || nonpositive_facets_ > 0) {
+#endif
       lemma2_phase = false;
       chosen = quickhull_select();
       if (chosen < 0) break;  // no outside set left: the full hull
@@ -106,8 +114,14 @@ EngineOutput Engine<D>::run() {
       }
       // Lines 10-13: the facet nearest the origin; Lemma 2 when its outside set is empty.
       chosen = use_heap ? nearest_by_heap() : nearest_by_scan();
+#if PQH_MUTANT_stop_nonempty  // mutant: Lemma 2 ignored, stop on the nearest facet at once
+      if (true) {
+#elif PQH_MUTANT_lemma2_as_printed  // mutant: Algorithm 1's line 11 alone, no look beyond the set
+      if (arena_[chosen].outside_set.empty()) {
+#else
       if (arena_[chosen].outside_set.empty() &&
           !(input_.options.verify_lemma2 && collect_beyond(chosen))) {
+#endif
         nearest = chosen;
         break;
       }
@@ -160,7 +174,11 @@ template <int D>
 std::int32_t Engine<D>::nearest_by_scan() const {
   std::int32_t best = -1;
   for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+#if PQH_MUTANT_nearest_is_furthest  // mutant: line 10 takes the facet with the largest offset
+    if (arena_[slot].live && (best < 0 || arena_[slot].offset > arena_[best].offset)) best = slot;
+#else
     if (arena_[slot].live && (best < 0 || arena_[slot].offset < arena_[best].offset)) best = slot;
+#endif
   }
   return best;
 }
@@ -226,7 +244,11 @@ std::int32_t Engine<D>::nearest_by_heap() {
   };
   while (!heap_.empty()) {
     const HeapEntry& top = heap_.front();
+#if PQH_MUTANT_heap_keeps_stale  // mutant: a stale heap entry (its slot recycled) is trusted
+    if (arena_[top.slot].live) return top.slot;
+#else
     if (arena_[top.slot].live && arena_[top.slot].generation == top.generation) return top.slot;
+#endif
     std::pop_heap(heap_.begin(), heap_.end(), later);
     heap_.pop_back();
   }

@@ -92,7 +92,11 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   ridge_begin_.clear();
   for (std::int32_t slot : visible_) {
     ridge_begin_.push_back(static_cast<std::uint32_t>(horizon_.size()));
+#if PQH_MUTANT_horizon_off_by_one  // mutant: the ridge opposite each facet's last vertex is missed
+    for (int i = 0; i < D - 1; ++i) {
+#else
     for (int i = 0; i < D; ++i) {
+#endif
       const std::int32_t next = arena_[slot].neighbours[static_cast<std::size_t>(i)];
       if (!arena_[next].visible) horizon_.push_back({slot, i, next});
     }
@@ -281,6 +285,9 @@ void Engine<D>::partition_visible(std::int32_t apex) {
     const std::uint32_t end = ridge_begin_[v + 1];
     for (std::int32_t index : arena_[visible_[v]].outside_set) {
       if (index == apex) continue;
+#if PQH_MUTANT_drop_redistribution  // mutant: the visible facets' points are dropped, not reassigned
+      continue;
+#endif
       const double* p = point(index);
       double nearest_miss = 0.0;
       std::uint32_t hit = cone_size;
