@@ -10,6 +10,7 @@ target_include_directories(pqh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(pqh_io PUBLIC pqh_core PRIVATE nlohmann_json::nlohmann_json pqh_warnings)
 
 add_subdirectory(peer)
+add_subdirectory(bench)
 
 if(PQH_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
@@ -22,6 +23,6 @@ if(PQH_BUILD_TOOLS)
     pqh/cmd_grasp.cpp
     pqh/cmd_bench.cpp
   )
-  target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_qhull_peer
+  target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_qhull_peer pqh_bench
                         nlohmann_json::nlohmann_json CLI11::CLI11 pqh_warnings)
 endif()

@@ -1,0 +1,43 @@
+# Draws fig3.png from the CSV files beside it: gnuplot fig3.gp
+if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
+  set terminal pngcairo size 1500,850 font ',10'
+} else {
+  set terminal png size 1500,850
+}
+set output 'fig3.png'
+set datafile separator comma
+set datafile columnheaders
+set termoption noenhanced
+set grid
+set key top left opaque font ',9'
+set logscale y
+set multiplot layout 2,3 title 'fig3: 10000 points uniform in [-0.5, 0.5]^6, origin inside (ratio = qhull / ours)'
+set xlabel 'input'
+set title 'points added'
+plot 'fig3.csv' using 'index':'quickhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig3.csv' using 'index':'qhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
+set title 'hyperplanes created'
+plot 'fig3.csv' using 'index':'quickhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig3.csv' using 'index':'qhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
+set title 'compute seconds'
+plot 'fig3.csv' using 'index':'quickhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig3.csv' using 'index':'qhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
+set title 'qhull / ours: points added'
+plot 'fig3.csv' using 'index':'quickhull_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+set title 'qhull / ours: hyperplanes created'
+plot 'fig3.csv' using 'index':'quickhull_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+set title 'qhull / ours: compute seconds'
+plot 'fig3.csv' using 'index':'quickhull_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
+     'fig3.csv' using 'index':'pqh_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
+     'fig3.csv' using 'index':'pqh-heap_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+unset multiplot
