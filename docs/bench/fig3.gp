@@ -11,6 +11,7 @@ set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y
+set format y '%g'
 set multiplot layout 2,3 title 'fig3: 10000 points uniform in [-0.5, 0.5]^6, origin inside (ratio = qhull / ours)'
 set xlabel 'input'
 set title 'points added'

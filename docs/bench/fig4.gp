@@ -11,6 +11,7 @@ set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y
+set format y '%g'
 set multiplot layout 2,3 title 'fig4: n points uniform in [-0.5, 0.5]^6, origin inside, by n (ratio = qhull / ours)'
 set xlabel 'n (points)'
 set title 'median points added'

@@ -11,6 +11,7 @@ set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y
+set format y '%g'
 set multiplot layout 2,3 title 'fig5: 10000 points of a randomly shifted cube: the origin may be outside (ratio = qhull / ours)'
 set xlabel 'input'
 set title 'points added'

@@ -11,6 +11,7 @@ set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y
+set format y '%g'
 set multiplot layout 2,3 title 'fig6: random 4-contact grasps of the bar, 32 cone edges, force closure or not (ratio = qhull / ours)'
 set xlabel 'input'
 set title 'points added'

@@ -11,6 +11,7 @@ set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y
+set format y '%g'
 set multiplot layout 2,3 title 'fig7: random 4-contact grasps of the bar, by the number of cone edges k (ratio = qhull / ours)'
 set xlabel 'k (cone edges)'
 set logscale x 2

@@ -51,6 +51,7 @@ void header(std::ostringstream& out, const Experiment& e) {
       << "set grid\n"
       << "set key top left opaque font ',9'\n"
       << "set logscale y\n"
+      << "set format y '%g'\n"
       << "set multiplot layout 2,3 title '" << e.name << ": " << e.title << " (ratio = qhull / ours)'\n"
       << "set xlabel '" << e.x_label << "'\n";
 }
