@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pqh/points.h"
+#include "pqh/quality.h"
 
 namespace pqh::cli {
 
@@ -35,6 +36,15 @@ Input load_input(const std::string& path);
 
 /// Reads a whole file or stdin as text, refusing inputs over 1 GiB. @throws InputError.
 std::string read_text(const std::string& path);
+
+/// Adds `--algorithm quickhull|pqh|pqh-heap|qhull` (default pqh) to a subcommand.
+void add_algorithm_option(CLI::App* command, std::string& name);
+
+/// Parses the --algorithm value. @throws InputError for an unknown name.
+Algorithm algorithm_named(const std::string& name);
+
+/// Runs one algorithm: the core's quality(), or the qhull peer for Algorithm::qhull.
+Result run_algorithm(const Points& points, Algorithm algorithm);
 
 /// Prints one JSON object per line on stdout.
 void print_json(const nlohmann::json& object);

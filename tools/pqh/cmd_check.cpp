@@ -25,7 +25,6 @@
 #include "oracle_json.h"
 #include "pqh/oracle.h"
 #include "pqh/quality.h"
-#include "qhull_peer.h"
 
 namespace pqh::cli {
 namespace {
@@ -78,7 +77,7 @@ std::string family_of(const fs::path& root, const fs::path& file) {
 // Checks one loaded input and prints its JSON line.
 CheckOutcome check_points(const std::string& name, const std::string& family, const Points& points,
                      Algorithm algorithm) {
-  const Result core = algorithm == Algorithm::qhull ? qhull_quality(points) : quality(points, algorithm);
+  const Result core = run_algorithm(points, algorithm);
   const oracle::ExactResult exact = oracle::exact_quality(points);
   const oracle::Verdict verdict = oracle::verify(points, core);
   const oracle::Agreement agreement = oracle::compare(points, core, exact);
@@ -142,12 +141,10 @@ void add_check(CLI::App& app, int& exit_code) {
   auto algorithm_name = std::make_shared<std::string>("pqh");
   CLI::App* command = app.add_subcommand(
       "check", "Run the core and the exact oracle on FILE..., - or DIR (recursively) and report agreement");
-  command->add_option("--algorithm", *algorithm_name, "quickhull, pqh, pqh-heap or qhull (default pqh)")
-      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "qhull"}));
+  add_algorithm_option(command, *algorithm_name);
   command->add_option("input", *paths, "FILE..., - for standard input, or DIR")->required();
   command->callback([paths, algorithm_name, &exit_code] {
-    Algorithm algorithm = Algorithm::pqh;
-    if (!parse_algorithm(*algorithm_name, algorithm)) throw InputError("unknown algorithm " + *algorithm_name);
+    const Algorithm algorithm = algorithm_named(*algorithm_name);
     exit_code = kExitOk;
     std::map<std::string, FamilyRow> table;
     bool any_directory = false;

@@ -11,7 +11,6 @@
 
 #include "cli.h"
 #include "pqh/quality.h"
-#include "qhull_peer.h"
 
 namespace pqh::cli {
 namespace {
@@ -48,17 +47,14 @@ void add_quality(CLI::App& app, int& exit_code) {
   auto algorithm_name = std::make_shared<std::string>("pqh");
   CLI::App* command = app.add_subcommand(
       "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
-  command->add_option("--algorithm", *algorithm_name, "quickhull, pqh, pqh-heap or qhull (default pqh)")
-      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "qhull"}));
+  add_algorithm_option(command, *algorithm_name);
   command->add_option("input", *paths, "FILE..., or - for standard input")->required();
   command->callback([paths, algorithm_name, &exit_code] {
-    Algorithm algorithm = Algorithm::pqh;
-    if (!parse_algorithm(*algorithm_name, algorithm)) throw InputError("unknown algorithm " + *algorithm_name);
+    const Algorithm algorithm = algorithm_named(*algorithm_name);
     exit_code = kExitOk;
     for (const std::string& path : *paths) {
       const Input input = load_input(path);
-      const Result result =
-          algorithm == Algorithm::qhull ? qhull_quality(input.points) : quality(input.points, algorithm);
+      const Result result = run_algorithm(input.points, algorithm);
       if (result.status == Status::invalid_input) throw InputError(path + ": " + result.message);
       print_json(to_json(result));
       if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "grasp_json.h"
+#include "qhull_peer.h"
 #include "pqh/wrench.h"
 
 namespace pqh::cli {
@@ -45,6 +46,21 @@ Input load_input(const std::string& path) {
   if (!file.outcome.is_ok()) throw InputError(path + ": " + file.outcome.message);
   input.points = std::move(file.points);
   return input;
+}
+
+void add_algorithm_option(CLI::App* command, std::string& name) {
+  command->add_option("--algorithm", name, "quickhull, pqh, pqh-heap or qhull (default pqh)")
+      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "qhull"}));
+}
+
+Algorithm algorithm_named(const std::string& name) {
+  Algorithm algorithm = Algorithm::pqh;
+  if (!parse_algorithm(name, algorithm)) throw InputError("unknown algorithm " + name);
+  return algorithm;
+}
+
+Result run_algorithm(const Points& points, Algorithm algorithm) {
+  return algorithm == Algorithm::qhull ? qhull_quality(points) : quality(points, algorithm);
 }
 
 void print_json(const nlohmann::json& object) { std::cout << object.dump() << '\n' << std::flush; }
