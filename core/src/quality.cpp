@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "flat.h"
 #include "hull/engine.h"
 #include "pqh/min_norm.h"
 
@@ -32,7 +33,10 @@ void take_witness(const MinNormResult& nearest, Result& result) {
 }
 
 // The origin lies in the flat hull when its distance is within the min-norm error bound plus the
-// flatness threshold (the points may stick out of their flat by that much).
+// flatness threshold (the points may stick out of their flat by that much). The certificate is the
+// flat's hyperplane (nearest_normal, nearest_offset: every point lies near it, so the exact Q is at
+// most that slab's half-width, even when the exact points are full-dimensional) and the min-norm
+// witness (the exact distance is at most its length).
 void flat_result(const Points& points, double flat_thickness, Result& result) {
   const int rank = affine_rank(points);
   const MinNormResult nearest = min_norm_point(points);
@@ -45,11 +49,12 @@ void flat_result(const Points& points, double flat_thickness, Result& result) {
     return;
   }
   result.error_bound = nearest.error_bound + flat_thickness;
-  if (nearest.distance <= result.error_bound) {
-    result.quality = 0.0;
-  } else {
-    result.quality = -nearest.distance;
-    take_witness(nearest, result);
+  result.quality = nearest.distance <= result.error_bound ? 0.0 : -nearest.distance;
+  take_witness(nearest, result);
+  const FlatPlane flat = least_spread_plane(points);
+  if (flat.valid) {
+    result.nearest_normal = flat.normal;
+    result.nearest_offset = flat.offset;
   }
   result.definition4_distance = nearest.distance;
   result.stats.distance_tests += nearest.distance_tests;
@@ -121,11 +126,12 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       return finish();
     }
     case Ending::inside:
-      // Points within a facet's thickness (>= eps) were never added, so the exact hull may reach
-      // as far as the furthest of them; then the rounding of the Lemma 2 facet's offset and
-      // whatever the absorption rule gave up.
+      // Above: every point lies within nearest_reach of the Lemma 2 facet's hyperplane (measured,
+      // with eps for the rounding of those heights), so the exact Q is at most offset + reach + eps.
+      // Below: the partial hull's facets enclose the ball of radius offset and span input points,
+      // so the exact Q is at least offset less its rounding (nearest_error).
       result.quality = run.nearest.offset;
-      result.error_bound = std::max(coplanar, run.dropped_loss) + run.nearest_error + run.absorbed_loss;
+      result.error_bound = run.nearest_reach + coplanar + run.nearest_error;
       result.definition4_distance = run.nearest.offset;
       break;
     case Ending::outside: {

@@ -357,7 +357,10 @@ class Checker {
     }
   }
 
-  void check_outside(const mpq_class& claimed) {
+  // `zero_claim`: the claim is 0 and the witness need only show the origin within tolerance of
+  // conv(P) (|x*| <= t). Wolfe's criterion is not asked then: a min-norm point computed in doubles
+  // whose length is at the rounding level has a meaningless direction.
+  void check_outside(const mpq_class& claimed, bool zero_claim = false) {
     verdict_.certificate = "witness";
     const auto& indices = claim_.witness_indices;
     const auto& weights = claim_.witness_weights;
@@ -415,9 +418,13 @@ class Checker {
       }
       return;
     }
+    if (zero_claim && beyond(upper2, tolerance_)) {
+      fail(Failure::distance_mismatch, "quality 0 claimed, but the witness lies " + number(detail::sqrt_nearest(upper2)) +
+                                           " from the origin (tolerance " + number(verdict_.tolerance) + ")");
+    }
     const mpq_class gap_numerator = mpq_class(squared, denominator) - lowest;
     const mpq_class gap2 = detail::scale_squared(gap_numerator * gap_numerator / squared, integers_.exponent);
-    if (beyond(gap2, tolerance_)) {
+    if (!zero_claim && beyond(gap2, tolerance_)) {
       fail(Failure::witness_not_optimal, "Wolfe's criterion fails: the witness is " +
                                              number(detail::sqrt_nearest(gap2)) + " from optimal (tolerance " +
                                              number(verdict_.tolerance) + ")");
@@ -450,12 +457,12 @@ class Checker {
     if (detail::affine_rank(all, d_) < d_) {
       verdict_.certificate = "flat";
       verdict_.upper_bound = 0.0;
-      if (!claim_.witness_indices.empty()) check_outside(mpq_class(0));
+      if (!claim_.witness_indices.empty()) check_outside(mpq_class(0), true);
       verdict_.certificate = "flat";
       return;
     }
     if (claim_.nearest_facet.empty()) {
-      fail(Failure::no_separating_hyperplane, "quality 0 for full-dimensional points, but no nearest_facet");
+      check_flat_claim();
       return;
     }
     const ClaimPlane plane = claim_plane();
@@ -463,6 +470,40 @@ class Checker {
     verdict_.certificate = "facet";
     compare_distance(0.0, plane.offset_sign, plane.offset2, "facet offset");
     if (plane.offset_sign <= 0) verdict_.upper_bound = detail::sqrt_directed(plane.violation2, true);
+  }
+
+  // The core called exactly full-dimensional points flat (rounding hides a tiny extent): its
+  // certificate is the flat's hyperplane. Every point within w of it puts conv(P) in a slab of
+  // half-width w, which holds no ball wider than w, so the exact Q <= w; "not force closure" stands
+  // when w is within the tolerance. The min-norm witness bounds Q from below.
+  void check_flat_claim() {
+    const bool has_plane = claim_.nearest_normal.size() == d_ && claim_.nearest_normal.allFinite() &&
+                           claim_.nearest_normal.squaredNorm() > 0.0 && std::isfinite(claim_.nearest_offset);
+    if (claim_.status != Status::not_full_dimensional || !has_plane) {
+      fail(Failure::no_separating_hyperplane,
+           "quality 0 for full-dimensional points, but no nearest_facet and no flat hyperplane");
+      return;
+    }
+    verdict_.certificate = "slab";
+    const detail::ExactPlane plane = plane_from_normal();
+    mpz_class widest = 0;
+    for (std::int64_t j = 0; j < integers_.n; ++j) {
+      mpz_class value = detail::evaluate(plane, integers_.column(j));
+      if (sgn(value) < 0) value = -value;
+      if (value > widest) widest = value;
+    }
+    mpz_class norm = 0;
+    for (const mpz_class& a : plane.normal) mpz_addmul(norm.get_mpz_t(), a.get_mpz_t(), a.get_mpz_t());
+    mpq_class width2 = detail::scale_squared(mpq_class(widest * widest, norm), integers_.exponent);
+    width2.canonicalize();
+    verdict_.upper_bound = detail::sqrt_directed(width2, true);
+    if (beyond(width2, tolerance_)) {
+      fail(Failure::no_separating_hyperplane, "the points lie up to " + number(detail::sqrt_nearest(width2)) +
+                                                  " from the claimed flat's hyperplane (tolerance " +
+                                                  number(verdict_.tolerance) + ")");
+    }
+    if (!claim_.witness_indices.empty()) check_outside(mpq_class(0), true);
+    verdict_.certificate = "slab";
   }
 
   const Points& points_;

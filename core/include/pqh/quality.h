@@ -44,7 +44,7 @@ struct Options {
   /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
   /// horizon ridge gets a normal tilted by up to ~u * s / height, so it is never built: the facet
   /// beyond that ridge is absorbed into the visible set instead, which moves the hull inward by at
-  /// most the height (added to error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt
+  /// most the height (measured in error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt
   /// (~u * s^2 / h) and absorption (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
   double degenerate_height_factor{1e-7};
   /// Flatness is the contract's affine_rank() < d; it is asked only when the greedy initial simplex
@@ -97,9 +97,12 @@ struct Result {
   double error_bound{0.0};        ///< the core's own bound on |quality - exact quality|
   /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2).
   std::vector<std::int32_t> nearest_facet;
-  Eigen::VectorXd nearest_normal;  ///< that facet's unit outward normal
+  /// That facet's unit outward normal; for not_full_dimensional, the unit normal of the hyperplane
+  /// the points lie nearest (their least-spread direction), with nearest_facet empty.
+  Eigen::VectorXd nearest_normal;
   double nearest_offset{0.0};      ///< its offset (== quality when inside)
-  /// Outside: the min-norm point x* = sum witness_weights[i] * p[witness_indices[i]].
+  /// Outside and not_full_dimensional: the min-norm point x* = sum witness_weights[i] *
+  /// p[witness_indices[i]].
   std::vector<std::int32_t> witness_indices;
   std::vector<double> witness_weights;
   /// The paper's Definition 4 distance: min over facets visible from the origin of the facet

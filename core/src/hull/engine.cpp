@@ -48,7 +48,6 @@ void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
 template <int D>
 template <typename Targets>
 void Engine<D>::assign(std::int32_t index, const Targets& targets) {
-  double nearest_miss = 0.0;
   for (std::int32_t target : targets) {
     FacetRecord<D>& facet = arena_[target];
     const double height = distance(facet, index);
@@ -56,9 +55,7 @@ void Engine<D>::assign(std::int32_t index, const Targets& targets) {
       add_outside(facet, index, height);
       return;
     }
-    nearest_miss = std::max(nearest_miss, height);
   }
-  dropped_loss_ = std::max(dropped_loss_, nearest_miss);
 }
 
 template <int D>
@@ -137,8 +134,7 @@ EngineOutput Engine<D>::run() {
   output.ending = arena_[nearest].offset > 0.0 ? EngineOutput::Ending::inside : EngineOutput::Ending::outside;
   output.nearest = export_facet(nearest);
   output.nearest_error = unscale(nearest_error(nearest));
-  output.absorbed_loss = unscale(absorbed_loss_);
-  output.dropped_loss = unscale(dropped_loss_);
+  if (output.ending == EngineOutput::Ending::inside) output.nearest_reach = unscale(reach(nearest));
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;
     const double value = definition4(facet);
@@ -344,6 +340,21 @@ double Engine<D>::nearest_error(std::int32_t slot) const {
   const Plane<D> plane = plane_through<D>(corners, interior_.data());
   if (!(plane.min_height > 0.0)) return std::numeric_limits<double>::infinity();
   return eps_ * (1.0 + std::sqrt(std::max(lever2, 0.0)) / plane.min_height);
+}
+
+// How far the hull of all points reaches beyond a facet's hyperplane. Points dropped as coplanar
+// (within a thick facet's thickness), facets absorbed by the degenerate-facet rule and the small
+// non-convexities those rules leave all move the true hull outward past the facets built; bounding
+// each rule's loss a priori misses how a thin new facet amplifies them (thin-shell-001 of the
+// corpus in quickhull mode: a vertex 4.5e-10 above the nearest facet, a fifth of the bound the
+// rules gave). One pass over the points measures the loss instead, at the cost of n dot products
+// (a few microseconds at n = 10k, against the milliseconds of the run).
+template <int D>
+double Engine<D>::reach(std::int32_t slot) {
+  const FacetRecord<D>& facet = arena_[slot];
+  double highest = 0.0;
+  for (std::int32_t index = 0; index < n_; ++index) highest = std::max(highest, distance(facet, index));
+  return highest;
 }
 
 // Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in

@@ -40,8 +40,9 @@ struct EngineOutput {
   int simplex_rank{0};       ///< flat: the rank the initial simplex reached
   Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
   double nearest_error{0.0};  ///< bound on the rounding in nearest.offset (tilt of its normal)
-  double absorbed_loss{0.0};  ///< how far the absorption rule may have moved the hull inward
-  double dropped_loss{0.0};   ///< the largest distance beyond a facet of a point dropped as coplanar
+  /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
+  /// above), so the hyperplane moved out by it supports every point: exact Q <= offset + reach.
+  double nearest_reach{0.0};
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;   ///< filled when Options::keep_hull
@@ -90,6 +91,7 @@ class Engine final : public PartialHull {
   [[nodiscard]] Facet export_facet(std::int32_t slot) const;
   [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
   [[nodiscard]] double nearest_error(std::int32_t slot) const;
+  [[nodiscard]] double reach(std::int32_t slot);
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {
@@ -114,7 +116,7 @@ class Engine final : public PartialHull {
   [[nodiscard]] double unscale(double value) const;
   void set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const;
   /// Assigns a point to the first facet of `targets` it lies beyond (by more than that facet's
-  /// thickness), or drops it, recording how far beyond a facet a dropped point was.
+  /// thickness), or drops it.
   template <typename Targets>
   void assign(std::int32_t index, const Targets& targets);
 
@@ -125,8 +127,6 @@ class Engine final : public PartialHull {
   FacetArena<D> arena_;
   Vector<D> interior_{};  ///< the initial simplex's centroid: inside every later hull
   Stats stats_;
-  double absorbed_loss_{0.0};
-  double dropped_loss_{0.0};
   double lever_factor_{0.0};  ///< 2 sqrt(d): the longest distance between points, in units of s
   std::uint32_t stamp_{0};
   std::int64_t nonpositive_facets_{0};  ///< live facets with offset <= 0 (Lemma 1's loop, lines 4-8)

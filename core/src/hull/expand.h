@@ -60,12 +60,7 @@ void Engine<D>::grow_visible(std::int32_t apex) {
       neighbour.mark = stamp_;
       neighbour.apex_distance = distance(neighbour, apex);
       neighbour.visible = neighbour.apex_distance > neighbour.thickness;
-      if (neighbour.visible) {
-        visible_.push_back(next);
-      } else if (neighbour.apex_distance > eps_) {
-        // Beyond a thick facet, but within its thickness: the hull misses the apex by that much.
-        dropped_loss_ = std::max(dropped_loss_, neighbour.apex_distance);
-      }
+      if (neighbour.visible) visible_.push_back(next);
     }
   }
 }
@@ -78,7 +73,7 @@ void Engine<D>::grow_visible(std::int32_t apex) {
 // also coplanar with the non-visible facet N beyond that ridge (within N's thickness), N is made
 // visible ("absorbed", like qhull's merge of a coplanar horizon facet) and the bad facet is never
 // built: coning over N's region from a point in N's hyperplane keeps N's vertices on the hull, so
-// the hull moves by at most N's thickness, which goes into the error bound. The case that forced
+// the hull moves by at most N's thickness, which the error bound measures (Engine::reach). The case that forced
 // the rule is nearly adjacent points, `rbox 30 D6 C2,1e-13`: each random point comes with two
 // companions within 1e-13, and a facet through two companions has a 1e-13 edge whose normal would
 // be meaningless (qhull itself fails there with QH6271). An apex clearly below N is not absorbed:
@@ -109,7 +104,6 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
     if (beyond.visible || beyond.apex_distance < -beyond.thickness) return false;
     beyond.visible = true;
     visible_.push_back(slot);
-    absorbed_loss_ = std::max(absorbed_loss_, beyond.thickness);
     absorbed = true;
     return true;
   };
@@ -289,7 +283,6 @@ void Engine<D>::partition_visible(std::int32_t apex) {
       continue;
 #endif
       const double* p = point(index);
-      double nearest_miss = 0.0;
       std::uint32_t hit = cone_size;
       double hit_height = 0.0;
       const auto scan = [&](std::uint32_t from, std::uint32_t to) {
@@ -302,17 +295,12 @@ void Engine<D>::partition_visible(std::int32_t apex) {
             hit_height = height;
             return true;
           }
-          nearest_miss = std::max(nearest_miss, height);
         }
         return false;
       };
       // This facet's own cone facets first, then the rest of the cone.
       if (!scan(begin, end) && !scan(0, begin)) scan(end, cone_size);
-      if (hit < cone_size) {
-        add_outside(arena_[cone_[hit]], index, hit_height);
-      } else {
-        dropped_loss_ = std::max(dropped_loss_, nearest_miss);
-      }
+      if (hit < cone_size) add_outside(arena_[cone_[hit]], index, hit_height);
     }
   }
   stats_.distance_tests += tests;

@@ -1,0 +1,98 @@
+// One test per finding of the fuzzers and the gate, each on its named file in corpus/ (the
+// fuzz_replay_* tests replay the same files through the whole target; these pin down the fix).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec.h"
+#include "pqh/oracle.h"
+#include "pqh/points.h"
+#include "pqh/quality.h"
+
+namespace pqh {
+namespace {
+
+std::string read_file(const std::string& relative) {
+  std::ifstream in(std::string(PQH_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Points decoded(const std::string& relative) {
+  const std::string bytes = read_file(relative);
+  return fuzz::decode_points(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+}
+
+std::string failures(const std::vector<oracle::Finding>& findings) {
+  std::string text;
+  for (const oracle::Finding& finding : findings) text += std::string(to_string(finding.failure)) + ": " + finding.message + "\n";
+  return text;
+}
+
+// Found by the gate's corpus check: points within 1e-13 of a cube's surface (`rbox 100 D3 t603
+// W1e-13`). The full hull's nearest facet had a vertex 4.5e-10 above it (a thin facet amplifying
+// a coplanar drop), while the error bound, summed from each rule's own loss, said 8.6e-11. The
+// bound is now measured: the largest height of any point above the nearest facet.
+TEST(Regression, ThinShellErrorBoundCoversTheMeasuredError) {
+  const PointFile file = parse_qhull(read_file("corpus/families/thin-shell/thin-shell-001.txt"));
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  const oracle::ExactResult exact = oracle::exact_quality(file.points);
+  ASSERT_EQ(exact.status, Status::ok);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(file.points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(file.points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+  }
+}
+
+// Found by quality_diff (6-D) and lemmas (4-D): coordinates from 1e-322 to 3e231. Rounding makes
+// them flat to the core (rank 2 at s = 3e231) while they are exactly full-dimensional, with the
+// origin 2.1 outside in the 6-D case: quality 0, not force closure, is right within 1e-9 s. verify() had no
+// certificate for it (no nearest_facet). The core now hands over the flat's hyperplane and the
+// min-norm witness, and verify() checks the slab they span exactly.
+TEST(Regression, FlatClaimOnExactlyFullDimensionalPointsIsCertified) {
+  for (const char* file : {"corpus/quality_diff/regression-flat-claim-on-full-dimensional-points.bin",
+                           "corpus/lemmas/regression-flat-claim-on-full-dimensional-points.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_GT(points.cols(), 0) << file;
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.affine_dimension, points.rows()) << file;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm);
+      EXPECT_FALSE(result.force_closure) << file;
+      if (result.status == Status::not_full_dimensional) {
+        EXPECT_EQ(result.nearest_normal.size(), points.rows()) << file;
+        EXPECT_FALSE(result.witness_indices.empty()) << file;
+      }
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << file << "\n" << failures(agreement.findings);
+    }
+  }
+}
+
+// The slab certificate must be able to fail: the same claim with its hyperplane turned by 90
+// degrees leaves points far from it.
+TEST(Regression, SlabCertificateRejectsAWrongHyperplane) {
+  const Points points = decoded("corpus/quality_diff/regression-flat-claim-on-full-dimensional-points.bin");
+  Result result = quality(points, Algorithm::quickhull);
+  ASSERT_EQ(result.status, Status::not_full_dimensional);
+  Eigen::Index widest = 0;
+  points.cwiseAbs().rowwise().maxCoeff().maxCoeff(&widest);
+  result.nearest_normal = Eigen::VectorXd::Unit(6, widest);
+  result.nearest_offset = 0.0;
+  const oracle::Verdict verdict = oracle::verify(points, result);
+  ASSERT_FALSE(verdict.ok);
+  EXPECT_EQ(verdict.findings.front().failure, oracle::Failure::no_separating_hyperplane);
+}
+
+}  // namespace
+}  // namespace pqh
