@@ -10,7 +10,8 @@
 namespace pqh::fuzz {
 
 const std::vector<Algorithm>& fuzzed_algorithms() {
-  static const std::vector<Algorithm> algorithms = {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap};
+  static const std::vector<Algorithm> algorithms = {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap,
+                                                      Algorithm::pqh_fast};
   return algorithms;
 }
 
@@ -60,7 +61,9 @@ void check_against_oracle(const Points& points, const char* target) {
                           ": " + verdict.findings[0].message,
               points);
     }
-    if (result.status == Status::ok) {  // a flat set has no d-dimensional hull to check
+    // A flat set has no d-dimensional hull to check, and pqh-fast's outside path builds none.
+    const bool hull_free = result.algorithm == Algorithm::pqh_fast && result.stats.hyperplanes_created == 0;
+    if (result.status == Status::ok && !hull_free) {
       const HullCheck hull = check_hull(points, result, options);
       if (!hull.ok()) finding(target, name + " check_hull: " + hull.summary(), points);
     }

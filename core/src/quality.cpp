@@ -98,6 +98,34 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   const double scale = std::ldexp(s, -exponent);
   const double n_or_d = static_cast<double>(std::max<std::int64_t>(points.cols(), d));
 
+  const double flat_thickness = std::max(options.rounding_factor * d * kUnitRoundoff * s,
+                                         AffineRankOptions{}.rounding_factor * n_or_d * kUnitRoundoff * s);
+
+  // pqh-fast: decide inside/outside before any hull. Wolfe's run ends with x* in conv(P) and a
+  // certified bracket [|x*| - error_bound, |x*|] on the distance; when that excludes 0 the origin
+  // is outside, and -|x*| is the DESIGN.md quality itself (the outside case needs the min-norm
+  // point anyway, so a hull would add nothing). A non-force-closure grasp therefore costs one
+  // Wolfe run instead of a full hull. Otherwise the origin may be inside: pqh-heap takes over.
+  MinNormResult decided;
+  bool have_min_norm = false;
+  if (algorithm == Algorithm::pqh_fast) {
+    decided = min_norm_point(points);
+    have_min_norm = decided.status == Status::ok;
+    result.stats.distance_tests += decided.distance_tests;
+    if (have_min_norm && decided.distance > decided.error_bound) {
+      // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
+      if (affine_rank(points) < d) {
+        flat_result(points, flat_thickness, result);
+        return finish();
+      }
+      result.quality = -decided.distance;
+      result.error_bound = decided.error_bound;
+      result.definition4_distance = std::numeric_limits<double>::quiet_NaN();
+      take_witness(decided, result);
+      return finish();
+    }
+  }
+
   hull::EngineInput input;
   input.scaled = &scaled;
   input.original = &points;
@@ -107,9 +135,10 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   input.tolerances.degenerate_height = options.degenerate_height_factor * scale;
   input.tolerances.flat_check = options.flat_check_factor * n_or_d * kUnitRoundoff * scale;
   input.options = options;
-  input.algorithm = algorithm;
+  input.algorithm = algorithm == Algorithm::pqh_fast ? Algorithm::pqh_heap : algorithm;
   input.observer = observer;
   hull::EngineOutput run = run_engine(d, input);
+  run.stats.distance_tests += result.stats.distance_tests;
   result.stats = run.stats;
   const double coplanar = std::ldexp(input.tolerances.coplanar, exponent);
 
@@ -119,12 +148,9 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.status = run.status;
       result.message = run.message;
       return finish();
-    case Ending::flat: {
-      const double thickness = std::max(coplanar, AffineRankOptions{}.rounding_factor * n_or_d *
-                                                      kUnitRoundoff * std::ldexp(scale, exponent));
-      flat_result(points, thickness, result);
+    case Ending::flat:
+      flat_result(points, flat_thickness, result);
       return finish();
-    }
     case Ending::inside:
       // Above: every point lies within nearest_reach of the Lemma 2 facet's hyperplane (measured,
       // with eps for the rounding of those heights), so the exact Q is at most offset + reach + eps.
@@ -136,8 +162,8 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       break;
     case Ending::outside: {
       // The true outside distance is the min-norm point's (DESIGN.md), not a facet offset.
-      const MinNormResult nearest = min_norm_point(points);
-      result.stats.distance_tests += nearest.distance_tests;
+      const MinNormResult nearest = have_min_norm ? decided : min_norm_point(points);
+      if (!have_min_norm) result.stats.distance_tests += nearest.distance_tests;
       if (nearest.status != Status::ok) {
         result.status = nearest.status;
         result.message = "min-norm point: " + nearest.message;

@@ -101,7 +101,7 @@ RC_GTEST_PROP(Quality, AddingAnyPointNeverDecreasesIt, ()) {
 RC_GTEST_PROP(Quality, AlgorithmsAgree, ()) {
   const Points points = *small_point_set();
   const Result quickhull = run(points, Algorithm::quickhull);
-  for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+  for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     const Result other = run(points, algorithm);
     RC_ASSERT(other.status == quickhull.status);
     RC_ASSERT(other.force_closure == quickhull.force_closure);
@@ -145,7 +145,7 @@ RC_GTEST_PROP(Quality, SignsAgreeWithTheExactOracle, ()) {
   const oracle::ExactResult exact = oracle::exact_quality(points);
   RC_ASSERT(exact.status == Status::ok || exact.status == Status::not_full_dimensional);
   const double tolerance = agreement_tolerance(points);
-  for (Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+  for (Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     const Result result = run(points, algorithm);
     // DESIGN.md: the decision must match the exact sign whenever |exact| > 1e-9 s.
     if (std::abs(exact.quality) > tolerance) RC_ASSERT(result.force_closure == (exact.sign > 0));

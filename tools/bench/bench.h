@@ -31,6 +31,7 @@ inline constexpr Algorithm kAlgorithms[] = {
     Algorithm::quickhull,
     Algorithm::pqh,
     Algorithm::pqh_heap,
+    Algorithm::pqh_fast,
     Algorithm::qhull,
 };
 inline constexpr Algorithm kPeer = Algorithm::qhull;

@@ -15,6 +15,7 @@ std::string colour(Algorithm algorithm) {
     case Algorithm::quickhull: return "#1f4fd1";
     case Algorithm::pqh: return "#1a9a3a";
     case Algorithm::pqh_heap: return "#e07b00";
+    case Algorithm::pqh_fast: return "#c0392b";
     case Algorithm::qhull: return "#000000";
   }
   return "#8e44ad";

@@ -37,7 +37,7 @@ Input load_input(const std::string& path);
 /// Reads a whole file or stdin as text, refusing inputs over 1 GiB. @throws InputError.
 std::string read_text(const std::string& path);
 
-/// Adds `--algorithm quickhull|pqh|pqh-heap|qhull` (default pqh) to a subcommand.
+/// Adds `--algorithm quickhull|pqh|pqh-heap|pqh-fast|qhull` (default pqh) to a subcommand.
 void add_algorithm_option(CLI::App* command, std::string& name);
 
 /// Parses the --algorithm value. @throws InputError for an unknown name.

@@ -49,8 +49,8 @@ Input load_input(const std::string& path) {
 }
 
 void add_algorithm_option(CLI::App* command, std::string& name) {
-  command->add_option("--algorithm", name, "quickhull, pqh, pqh-heap or qhull (default pqh)")
-      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "qhull"}));
+  command->add_option("--algorithm", name, "quickhull, pqh, pqh-heap, pqh-fast or qhull (default pqh)")
+      ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "pqh-fast", "qhull"}));
 }
 
 Algorithm algorithm_named(const std::string& name) {

@@ -21,10 +21,14 @@ enum class Algorithm {
   quickhull,  ///< the full hull, furthest-point expansion (the paper's baseline)
   pqh,        ///< Algorithm 1 as printed: brute-force scan for the facet nearest the origin
   pqh_heap,   ///< Algorithm 1 with a priority queue on offset (the paper's future work, Sec. IV-B)
+  /// The fast outside path: Wolfe's min-norm point first. When its certified bracket excludes 0
+  /// the origin is outside and the answer is its distance, with no hull at all; otherwise the
+  /// run continues as pqh_heap (definition4_distance is NaN on the hull-free path).
+  pqh_fast,
   qhull,      ///< the real qhull peer: run by qhull_quality() in tools/peer, not by quality()
 };
 
-/// "quickhull", "pqh", "pqh-heap" or "qhull".
+/// "quickhull", "pqh", "pqh-heap", "pqh-fast" or "qhull".
 std::string_view to_string(Algorithm algorithm);
 /// Parses the DESIGN.md algorithm names. @return false for any other text.
 bool parse_algorithm(std::string_view name, Algorithm& algorithm);
@@ -107,6 +111,7 @@ struct Result {
   std::vector<double> witness_weights;
   /// The paper's Definition 4 distance: min over facets visible from the origin of the facet
   /// offset |o(F, 0)| (nearest vertex when the projection misses the facet); equals |quality| inside.
+  /// NaN when no hull was built (pqh_fast's outside path).
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;        ///< filled when Options::keep_hull
