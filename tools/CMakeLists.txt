@@ -17,6 +17,7 @@ if(PQH_BUILD_TOOLS)
   add_executable(pqh
     pqh/main.cpp
     pqh/input.cpp
+    pqh/stream.cpp
     pqh/cmd_quality.cpp
     pqh/cmd_exact.cpp
     pqh/cmd_check.cpp

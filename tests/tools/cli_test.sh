@@ -66,6 +66,21 @@ fi
 # Same seed, same bytes; another seed, other bytes.
 "$pqh" grasp --object bar --contacts 4 --edges 32 --friction 0.5 --seed 1 | cmp -s - "$work/grasp.txt" && passes=$((passes + 1)) || fail "grasp: not deterministic"
 "$pqh" grasp --object bar --contacts 4 --edges 32 --friction 0.5 --seed 2 | cmp -s - "$work/grasp.txt" && fail "grasp: seed ignored" || passes=$((passes + 1))
+# --stream: three sets back to back give three JSON lines, in order, with 1 or 2 threads alike;
+# a bad set anywhere exits 2 naming it.
+printf '2\n3\n1 0\n-1 1\n-1 -1\n\n3 second\n4\n1 0 0\n0 1 0\n0 0 1\n-1 -1 -1\n2\n3\n5 0\n6 1\n6 -1\n' >"$work/stream.txt"
+"$pqh" quality --stream "$work/stream.txt" >"$work/one.jsonl"
+"$pqh" quality --stream --threads 2 "$work/stream.txt" >"$work/two.jsonl"
+if [ "$(wc -l <"$work/one.jsonl")" = 3 ] && [ "$(sed -n 2p "$work/one.jsonl" | grep -c '"dimension":3')" = 1 ] &&
+   [ "$(sed -n 3p "$work/one.jsonl" | grep -c '"quality":-5')" = 1 ]; then passes=$((passes + 1)); else fail "stream: $(cat "$work/one.jsonl")"; fi
+# Same answers whatever the thread count (only the timings differ).
+if diff <(sed 's/"seconds":[^,}]*//' "$work/one.jsonl") <(sed 's/"seconds":[^,}]*//' "$work/two.jsonl") >/dev/null; then passes=$((passes + 1)); else fail "stream: threads change the answers"; fi
+printf '2\n3\n1 0\n-1 1\n-1 -1\n2\n2\n1 0\n' >"$work/in"
+expect_bad stream-short-set "set 2 (line 6): fewer points than the count" -- quality --stream -
+printf '' >"$work/in"
+expect_bad stream-empty "the stream holds no point set" -- quality --stream -
+expect_bad threads-zero "--threads" -- quality --threads 0 -
+
 # --help exits 0 for every subcommand.
 for command in quality exact check grasp bench; do
   "$pqh" "$command" --help >/dev/null 2>&1 && passes=$((passes + 1)) || fail "$command --help"

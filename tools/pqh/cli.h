@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,11 @@ struct Input {
 /// Reads a file (or "-" for stdin) of either format: grasp JSON (first byte '{', turned into its
 /// wrench set) or qhull points. @throws InputError with the parser's message, prefixed by the name.
 Input load_input(const std::string& path);
+
+/// Reads a stream of qhull-format point sets written back to back (each: dimension line, count
+/// line, that many point lines; blank lines between sets are skipped). Each set is named
+/// "PATH: set K (line L)". @throws InputError naming the first bad set, or for an empty stream.
+std::vector<Input> load_stream(const std::string& path);
 
 /// Reads a whole file or stdin as text, refusing inputs over 1 GiB. @throws InputError.
 std::string read_text(const std::string& path);

@@ -1,4 +1,5 @@
-// pqh quality: the quality of point sets or grasp files, one JSON line each (DESIGN.md keys).
+// pqh quality: the quality of point sets or grasp files, one JSON line each (DESIGN.md keys), in
+// input order; `--threads N` spreads them over the batch pool, `--stream` reads many sets per input.
 //
 // Exit codes: 0 when every input ends ok or not_full_dimensional; 1 when some input ends with
 // iteration_limit or numerical_failure (its JSON line is still printed, with "message", and one line
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "batch.h"
 #include "cli.h"
 #include "pqh/quality.h"
 
@@ -45,20 +47,39 @@ nlohmann::json to_json(const Result& result) {
 void add_quality(CLI::App& app, int& exit_code) {
   auto paths = std::make_shared<std::vector<std::string>>();
   auto algorithm_name = std::make_shared<std::string>("pqh");
+  auto threads = std::make_shared<int>(1);
+  auto stream = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand(
       "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
   add_algorithm_option(command, *algorithm_name);
+  command->add_option("--threads", *threads, "Evaluate the inputs on this many threads (output stays in input order)")
+      ->check(CLI::Range(1, 256));
+  command->add_flag("--stream", *stream,
+                    "Each input holds many qhull-format point sets back to back; one JSON line per set");
   command->add_option("input", *paths, "FILE..., or - for standard input")->required();
-  command->callback([paths, algorithm_name, &exit_code] {
+  command->callback([paths, algorithm_name, threads, stream, &exit_code] {
     const Algorithm algorithm = algorithm_named(*algorithm_name);
     exit_code = kExitOk;
+    // Everything is read (and every parse error reported) before anything is computed.
+    std::vector<Input> inputs;
     for (const std::string& path : *paths) {
-      const Input input = load_input(path);
-      const Result result = run_algorithm(input.points, algorithm);
-      if (result.status == Status::invalid_input) throw InputError(path + ": " + result.message);
+      if (*stream) {
+        for (Input& set : load_stream(path)) inputs.push_back(std::move(set));
+      } else {
+        inputs.push_back(load_input(path));
+      }
+    }
+    std::vector<Points> sets;
+    sets.reserve(inputs.size());
+    for (Input& input : inputs) sets.push_back(std::move(input.points));
+    // One quality() per set on the pool; each worker writes only its own result slots.
+    const std::vector<Result> results = bench::evaluate_batch(sets, algorithm, Options{}, *threads);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const Result& result = results[i];
+      if (result.status == Status::invalid_input) throw InputError(inputs[i].name + ": " + result.message);
       print_json(to_json(result));
       if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
-        std::cerr << "pqh: " << path << ": " << to_string(result.status) << ": " << result.message << '\n';
+        std::cerr << "pqh: " << inputs[i].name << ": " << to_string(result.status) << ": " << result.message << '\n';
         exit_code = kExitDisagree;
       }
     }
