@@ -112,7 +112,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
     decided = min_norm_point(points);
     have_min_norm = decided.status == Status::ok;
     result.stats.distance_tests += decided.distance_tests;
+#if PQH_MUTANT_fast_ignores_bound  // mutant: any positive Wolfe distance taken as outside
+    if (have_min_norm && decided.distance > 0.0) {
+#else
     if (have_min_norm && decided.distance > decided.error_bound) {
+#endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
         flat_result(points, flat_thickness, result);
