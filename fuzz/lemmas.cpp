@@ -85,7 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const oracle::ExactResult exact = oracle::exact_quality(points);
   if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) return 0;
   const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
-  for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+  // pqh-fast runs the same engine when Wolfe cannot rule the origin outside.
+  for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     LemmaWatcher watcher(points);
     const Result result = quality(points, algorithm, {}, &watcher);
     const std::string name(to_string(algorithm));
