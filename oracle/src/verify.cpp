@@ -293,7 +293,15 @@ class Checker {
     if (std::all_of(sum.begin(), sum.end(), [](const mpz_class& c) { return sgn(c) == 0; })) {
       return "positive_combination";  // the centroid is the origin: uniform weights
     }
-    const Eigen::VectorXd centroid = points_.rowwise().mean();
+    // The centroid from the exact sum: the mean in doubles can cancel to 0 while the exact centroid
+    // is not (a cube with one vertex 1 ulp in: corpus/quality_diff/regression-centroid-cancels.bin),
+    // and a zero norm would aim y = -2^k c some 2^1000 too far.
+    Eigen::VectorXd centroid(d_);
+    for (int k = 0; k < d_; ++k) {
+      long power = 0;
+      const double mantissa = mpz_get_d_2exp(&power, sum[static_cast<std::size_t>(k)].get_mpz_t());
+      centroid(k) = std::ldexp(mantissa, static_cast<int>(power + integers_.exponent)) / static_cast<double>(integers_.n);
+    }
     const double centroid_norm = std::max(centroid.norm(), std::numeric_limits<double>::min());
     double radius = claim_.quality / 2;
     for (int attempt = 0; attempt < options_.interior_attempts; ++attempt, radius /= 16) {

@@ -94,5 +94,22 @@ TEST(Regression, SlabCertificateRejectsAWrongHyperplane) {
   EXPECT_EQ(verdict.findings.front().failure, oracle::Failure::no_separating_hyperplane);
 }
 
+// Found by quality_diff (gate run of 2e2fc2a): the cube [-0.5, 0.5]^3 with one coordinate 1 ulp
+// inside. The core's Q = 0.5 was right, but verify() aimed its interior certificate with the
+// centroid's norm in doubles, where the sum cancels to 0 (the exact centroid is 6.9e-18): the trial
+// point -2^k c landed 2^1000 too far, and "no interior certificate" was reported. The centroid now
+// comes from the exact sum.
+TEST(Regression, InteriorCertificateSurvivesACentroidThatCancelsInDoubles) {
+  const Points points = decoded("corpus/quality_diff/regression-centroid-cancels.bin");
+  ASSERT_EQ(points.rows(), 3);
+  ASSERT_EQ(points.rowwise().mean().norm(), 0.0) << "the premise: the mean cancels in doubles";
+  const Result result = quality(points, Algorithm::quickhull);
+  ASSERT_TRUE(result.force_closure);
+  const oracle::Verdict verdict = oracle::verify(points, result);
+  EXPECT_TRUE(verdict.ok) << failures(verdict.findings);
+  EXPECT_EQ(verdict.certificate, "facet+positive_combination");
+  EXPECT_EQ(verdict.lower_bound, 0.0);
+}
+
 }  // namespace
 }  // namespace pqh
