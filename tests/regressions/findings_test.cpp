@@ -111,5 +111,50 @@ TEST(Regression, InteriorCertificateSurvivesACentroidThatCancelsInDoubles) {
   EXPECT_EQ(verdict.lower_bound, 0.0);
 }
 
+// Found by lemmas (gate run of 2e2fc2a): 2-D points with subnormal coordinates, two of them
+// 1e-317 from the origin. The facet through those two had offset +1e-317 in doubles while the
+// origin lies on or beyond it exactly, so PQH switched (Lemma 1) with the origin not strictly
+// inside. The switch now needs every offset beyond its facet's thickness.
+class ExactLemma1 : public Observer {
+ public:
+  explicit ExactLemma1(const Points& points) : points_(points) {}
+  void on_lemma1_switch(const PartialHull& hull) override {
+    switched = true;
+    const std::vector<Facet> facets = hull.facets();
+    const Eigen::Index d = points_.rows();
+    for (const Facet& facet : facets) {
+      const auto side = [&](const Eigen::VectorXd& point) {
+        Points simplex(d, d + 1);
+        for (Eigen::Index i = 0; i < d; ++i) simplex.col(i) = points_.col(facet.vertices[static_cast<std::size_t>(i)]);
+        simplex.col(d) = point;
+        return oracle::exact_orientation(simplex);
+      };
+      int inner = 0;  // the side of any partial-hull vertex off the facet's hyperplane
+      for (const Facet& other : facets) {
+        for (const std::int32_t v : other.vertices) inner = inner != 0 ? inner : side(points_.col(v));
+      }
+      if (inner == 0 || side(Eigen::VectorXd::Zero(d)) != inner) ++violations;
+    }
+  }
+  bool switched{false};
+  int violations{0};
+
+ private:
+  const Points& points_;
+};
+
+TEST(Regression, Lemma1SwitchNeedsOffsetsBeyondRounding) {
+  const Points points = decoded("corpus/lemmas/regression-lemma1-offset-within-rounding.bin");
+  ASSERT_EQ(points.rows(), 2);
+  for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+    ExactLemma1 watcher(points);
+    const Result result = quality(points, algorithm, {}, &watcher);
+    ASSERT_EQ(result.status, Status::ok) << result.message;
+    EXPECT_EQ(watcher.violations, 0) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, oracle::exact_quality(points));
+    EXPECT_TRUE(agreement.agree) << failures(agreement.findings);
+  }
+}
+
 }  // namespace
 }  // namespace pqh

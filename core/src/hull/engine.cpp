@@ -85,8 +85,11 @@ EngineOutput Engine<D>::run() {
     std::int32_t chosen;
     // Algorithm 1, lines 4-8: QuickHull's selection while some facet has a non-positive offset.
     // The paper writes `o < 0`, but a zero offset puts the origin on that facet's hyperplane, not
-    // inside, and Lemma 1 needs every offset > 0. The count is kept as facets come and go, which
-    // decides exactly what the loop over all facets would.
+    // inside, and Lemma 1 needs every offset > 0. In floating point "> 0" means beyond the facet's
+    // thickness (its rounding): the lemmas fuzzer found a 2-D facet through two points 1e-317 from
+    // the origin whose offset was +1e-317 in doubles and <= 0 exactly
+    // (corpus/lemmas/regression-lemma1-offset-within-rounding.bin). The count is kept as facets
+    // come and go, which decides exactly what the loop over all facets would.
 #if PQH_MUTANT_lemma1_sign  // mutant: the Lemma 1 test inverted (switch while the origin is outside)
     if (!lemma_policy || nonpositive_facets_ == 0) {
 #else
@@ -254,7 +257,8 @@ std::int32_t Engine<D>::nearest_by_heap() {
 template <int D>
 void Engine<D>::add_facet_counts(std::int32_t slot) {
   const FacetRecord<D>& facet = arena_[slot];
-  if (facet.offset <= 0.0) ++nonpositive_facets_;
+  // Lemma 1 in floating point: an offset within the facet's thickness may be <= 0 exactly.
+  if (facet.offset <= facet.thickness) ++nonpositive_facets_;
   if (!facet.outside_set.empty()) {
     ++outside_facets_;
     queue_.emplace_back(slot, facet.generation);
@@ -275,7 +279,7 @@ void Engine<D>::add_facet_counts(std::int32_t slot) {
 template <int D>
 void Engine<D>::remove_facet_counts(std::int32_t slot) {
   const FacetRecord<D>& facet = arena_[slot];
-  if (facet.offset <= 0.0) --nonpositive_facets_;
+  if (facet.offset <= facet.thickness) --nonpositive_facets_;
   if (!facet.outside_set.empty()) --outside_facets_;
 }
 
