@@ -238,7 +238,13 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     result.indices.push_back(corral.indices[i]);
     result.weights.push_back(corral.weights[i]);
   }
+  // Plus one subnormal spacing when below 2^-1022: scaling back there rounds the distance to a multiple of
+  // 2^-1074 and can flush the bound itself to 0 (the lemmas fuzzer: points at 5e-315, error
+  // 4.9e-324 against a bound of 0; corpus/lemmas/regression-subnormal-error-bound.bin).
   result.error_bound = std::ldexp(corral.kkt_bound + rounding, exponent);
+  if (result.distance < std::numeric_limits<double>::min() || result.error_bound < std::numeric_limits<double>::min()) {
+    result.error_bound += std::numeric_limits<double>::denorm_min();
+  }
   if (!std::isfinite(result.distance) || !std::isfinite(result.error_bound)) {
     result.status = Status::numerical_failure;
     result.message = "the distance overflows a double (s = " + std::to_string(s) + ")";

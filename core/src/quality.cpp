@@ -161,7 +161,12 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       // Below: the partial hull's facets enclose the ball of radius offset and span input points,
       // so the exact Q is at least offset less its rounding (nearest_error).
       result.quality = run.nearest.offset;
+      // (Plus one subnormal spacing below 2^-1022, where scaling back rounds the offset.)
       result.error_bound = run.nearest_reach + coplanar + run.nearest_error;
+      if (std::abs(run.nearest.offset) < std::numeric_limits<double>::min() ||
+          result.error_bound < std::numeric_limits<double>::min()) {
+        result.error_bound += std::numeric_limits<double>::denorm_min();
+      }
       result.definition4_distance = run.nearest.offset;
       break;
     case Ending::outside: {

@@ -307,7 +307,13 @@ TEST(MinNormPoint, PowerOfTwoScalingScalesExactly) {
     const MinNormResult rs = min_norm_point(scaled);
     ASSERT_EQ(rs.status, Status::ok) << "k = " << k;
     EXPECT_EQ(rs.distance, std::ldexp(r.distance, k)) << "k = " << k;
-    EXPECT_EQ(rs.error_bound, std::ldexp(r.error_bound, k)) << "k = " << k;
+    const double scaled_bound = std::ldexp(r.error_bound, k);
+    if (scaled_bound >= std::numeric_limits<double>::min()) {
+      EXPECT_EQ(rs.error_bound, scaled_bound) << "k = " << k;
+    } else {
+      // Below 2^-1022 the scaled bound would round down; the bound adds a subnormal spacing.
+      EXPECT_GE(rs.error_bound, scaled_bound) << "k = " << k;
+    }
     EXPECT_EQ(rs.indices, r.indices);
   }
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -153,6 +154,23 @@ TEST(Regression, Lemma1SwitchNeedsOffsetsBeyondRounding) {
     EXPECT_EQ(watcher.violations, 0) << to_string(algorithm);
     const oracle::Agreement agreement = oracle::compare(points, result, oracle::exact_quality(points));
     EXPECT_TRUE(agreement.agree) << failures(agreement.findings);
+  }
+}
+
+// Found by lemmas (30-minute campaign on 1ddd271): three 2-D points near 5e-315 (subnormal), the
+// origin outside. The distance, scaled back below 2^-1022, was off by one subnormal spacing
+// (4.9e-324) while the error bound had underflowed to 0. A bound below 2^-1022 now adds that
+// spacing.
+TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
+  const Points points = decoded("corpus/lemmas/regression-subnormal-error-bound.bin");
+  ASSERT_LT(points.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min()) << "the premise: subnormal data";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    EXPECT_GT(result.error_bound, 0.0) << to_string(algorithm);
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
   }
 }
 
