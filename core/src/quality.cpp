@@ -184,11 +184,15 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.quality = -nearest.distance;
 #endif
       result.error_bound = nearest.error_bound;
+      // A hull that skipped points may miss force closure: unless the min-norm point separates
+      // the origin from all of them, the exact Q may be up to skipped_reach.
+      if (nearest.distance <= nearest.error_bound) result.error_bound += run.skipped_reach;
       result.definition4_distance = run.definition4_distance;
       take_witness(nearest, result);
       break;
     }
   }
+  result.skipped_points = std::move(run.skipped);
   result.nearest_facet = run.nearest.vertices;
   result.nearest_normal = run.nearest.normal;
   result.nearest_offset = run.nearest.offset;

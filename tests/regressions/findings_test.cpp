@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "codec.h"
+#include "pqh/check_hull.h"
 #include "pqh/oracle.h"
 #include "pqh/points.h"
 #include "pqh/quality.h"
@@ -171,6 +172,47 @@ TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
     EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
     const oracle::Agreement agreement = oracle::compare(points, result, exact);
     EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+  }
+}
+
+// Found by quality_diff (30-minute campaign on 1ddd271): a 3-contact, 8-edge grasp with one
+// coordinate nudged by 9.3e-10, the origin 0.354 outside. Expanding point 0 met a pinched visible
+// region that absorption could not repair, and the engine returned numerical_failure. The apex is
+// now set aside (skip_apex) and reported in skipped_points; the answer is the exact distance, and
+// check_hull() accepts the set-aside points beyond the final facets. (Still open, and why the file
+// stays in open-findings/: the full hull is locally non-convex by 4.5e-3 at a thin facet built in
+// an earlier expansion, which check_hull() reports as non_convex_ridge.)
+TEST(Regression, PinchedHorizonSetsTheApexAside) {
+  const Points points = decoded("corpus/open-findings/quality_diff-pinched-horizon.bin");
+  ASSERT_EQ(points.rows(), 6);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_LT(exact.quality, 0.0) << "the premise: the origin is outside";
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm) << ": " << result.message;
+    EXPECT_FALSE(result.skipped_points.empty()) << to_string(algorithm) << ": the premise, a pinch";
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    // The set-aside points lie beyond final facets and are not reported as
+    // lost; the hull vertices the non-convexity puts beyond a neighbour still are (the open part).
+    const HullCheck check = check_hull(points, result, options);
+    for (const HullIssue& issue : check.failures) {
+      if (issue.failure != HullFailure::point_outside_facet) continue;
+      for (const std::int32_t skipped : result.skipped_points) {
+        EXPECT_NE(issue.other, skipped) << to_string(algorithm) << ": " << issue.message;
+      }
+    }
+    CheckHullOptions blind;
+    bool skipped_reported = false;
+    for (const HullIssue& issue : check_hull(points, result.hull, options, blind).failures) {
+      if (issue.failure != HullFailure::point_outside_facet) continue;
+      for (const std::int32_t skipped : result.skipped_points) skipped_reported = skipped_reported || issue.other == skipped;
+    }
+    EXPECT_TRUE(skipped_reported) << to_string(algorithm) << ": the premise, skipped points beyond the hull";
   }
 }
 

@@ -39,6 +39,7 @@ nlohmann::json to_json(const Result& result) {
     json["witness_indices"] = result.witness_indices;
     json["witness_weights"] = result.witness_weights;
   }
+  if (!result.skipped_points.empty()) json["skipped_points"] = result.skipped_points;
   return json;
 }
 

@@ -54,6 +54,9 @@ struct CheckHullOptions {
   std::size_t max_failures{32};
   /// point_outside_facet costs facets x points distance tests; skip it above this product.
   std::int64_t max_point_tests{std::int64_t{1} << 26};
+  /// Points the run set aside (Result::skipped_points): like those of an outside set, they may
+  /// lie beyond facets. The check_hull(points, result) overload fills it.
+  std::vector<std::int32_t> set_aside;
 };
 
 /// The check's result: empty failures means valid.

@@ -115,6 +115,10 @@ struct Result {
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;        ///< filled when Options::keep_hull
+  /// Outside points the engine set aside because adding them would pinch the hull (see
+  /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points, and
+  /// error_bound covers what the skipped ones could change.
+  std::vector<std::int32_t> skipped_points;
 };
 
 /// A read-only view of the partial hull under construction, handed to an Observer.

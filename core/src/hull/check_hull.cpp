@@ -188,6 +188,9 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
       if (p >= 0 && p < points.cols()) waiting[static_cast<std::size_t>(p)] = true;
     }
   }
+  for (std::int32_t p : check.set_aside) {
+    if (p >= 0 && p < points.cols()) waiting[static_cast<std::size_t>(p)] = true;
+  }
   if (vertices > 0) centroid /= static_cast<double>(vertices);
   const auto count = static_cast<std::int32_t>(hull.size());
   for (std::int32_t k = 0; k < count && !out.full(); ++k) {
@@ -222,6 +225,7 @@ HullCheck check_hull(const Points& points, const Result& result, const Options& 
                      const CheckHullOptions& check) {
   CheckHullOptions widened = check;
   widened.extra_tolerance += result.error_bound;
+  widened.set_aside = result.skipped_points;
   HullCheck outcome = check_hull(points, result.hull, options, widened);
   if (result.status != Status::ok || result.quality <= 0.0 || result.hull.empty()) return outcome;
   const double s = points.cwiseAbs().maxCoeff();

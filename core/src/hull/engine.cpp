@@ -138,6 +138,10 @@ EngineOutput Engine<D>::run() {
   output.nearest = export_facet(nearest);
   output.nearest_error = unscale(nearest_error(nearest));
   if (output.ending == EngineOutput::Ending::inside) output.nearest_reach = unscale(reach(nearest));
+  output.skipped = skipped_;
+  if (!skipped_.empty() && output.ending == EngineOutput::Ending::outside) {
+    output.skipped_reach = unscale(std::max(0.0, arena_[nearest].offset + reach(nearest)));
+  }
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;
     const double value = definition4(facet);

@@ -43,6 +43,11 @@ struct EngineOutput {
   /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
   /// above), so the hyperplane moved out by it supports every point: exact Q <= offset + reach.
   double nearest_reach{0.0};
+  /// outside, when an apex was skipped (Engine::skip_apex): nearest's offset plus the reach of
+  /// all points beyond it, so that the exact Q is at most this (the hull built lacks the skipped
+  /// points, so its sign alone does not exclude force closure); else 0.
+  double skipped_reach{0.0};
+  std::vector<std::int32_t> skipped;  ///< the skipped apexes
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;   ///< filled when Options::keep_hull
@@ -79,6 +84,7 @@ class Engine final : public PartialHull {
   bool build_horizon(std::int32_t apex);
   bool pair_by_hash();
   bool build_cone(std::int32_t apex, EngineOutput& output);
+  void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
   // engine.cpp
   std::int32_t quickhull_select();
@@ -165,6 +171,7 @@ class Engine final : public PartialHull {
   std::vector<HashSlot> table_;
   std::uint32_t table_stamp_{0};
   bool pinched_{false};
+  std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside
 };
 
 }  // namespace pqh::hull

@@ -26,6 +26,10 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
   do {
     grow_visible(apex);
   } while (build_horizon(apex));
+  if (!horizon_.empty() && pinched_) {
+    skip_apex(facet, apex);
+    return true;
+  }
   if (horizon_.empty() || !build_cone(apex, output)) {
     output.ending = EngineOutput::Ending::failure;
     output.status = Status::numerical_failure;
@@ -163,6 +167,37 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   }
   if (!absorbed) pinched_ = true;  // a bad key that absorbed nothing cannot be coned
   return absorbed;
+}
+
+// The rule for a pinch that absorption cannot repair: the apex is set aside, as qhull sets aside
+// a point it cannot add without a merge, and the expansion loop goes on without it. The case that
+// forced it is a 3-contact, 8-edge grasp with one coordinate nudged by 9.3e-10 (the degeneracy
+// mutator; corpus/quality_diff/regression-pinched-horizon.bin): point 0 sees a visible region
+// whose cone would share a sub-ridge among four new facets. The point is out of every outside set
+// from then on, so each skip ends one point's part in the run and the loop still terminates. The
+// hull built is that of the other points: run() measures how far the skipped points lie beyond its
+// final facets (EngineOutput::skipped_reach) and the caller widens the error bound by it, while
+// the inside bound's reach() already counts every input point.
+template <int D>
+void Engine<D>::skip_apex(std::int32_t facet, std::int32_t apex) {
+  for (std::int32_t slot : visible_) arena_[slot].visible = false;
+  remove_facet_counts(facet);
+  FacetRecord<D>& record = arena_[facet];
+  std::vector<std::int32_t>& set = record.outside_set;
+  set.erase(std::find(set.begin(), set.end(), apex));
+  record.furthest = -1;
+  record.furthest_distance = -INFINITY;
+  for (std::int32_t index : set) {
+    const double height = distance(record, index);
+    if (height > record.furthest_distance) {
+      record.furthest_distance = height;
+      record.furthest = index;
+    }
+  }
+  if (set.empty()) record.furthest_distance = 0.0;
+  add_facet_counts(facet);
+  skipped_.push_back(apex);
+  ++stats_.iterations;
 }
 
 // Pairs the sub-ridges through a hash table on their keys (stamped slots, so nothing is cleared
