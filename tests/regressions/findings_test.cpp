@@ -216,5 +216,34 @@ TEST(Regression, PinchedHorizonSetsTheApexAside) {
   }
 }
 
+// Found by the gate's CI fuzz smoke (quality_diff, -seed=1 -runs=200) on ed3261c: a 4-contact,
+// 4-edge grasp with one coordinate nudged by 5.8e-11, the origin 0.110 outside. The answer was
+// always exact; check_hull() reported the far vertex of a neighbour 0.054 beyond a 1e-10-thin
+// facet at a tolerance of 0.049, because it measured the tilt of that facet's normal with the
+// lever of its own vertices. The lever is now the checked point's distance from the facet's
+// vertex centroid, and that report is gone. (Still open, and why the file stays in
+// open-findings/: a 5.2e-12 non-convexity at a well-shaped facet, 1.2 times its tolerance.)
+TEST(Regression, NudgedGraspThinFacetIsCheckedWithThePointsOwnLever) {
+  const Points points = decoded("corpus/open-findings/quality_diff-nudged-4x4-grasp.bin");
+  ASSERT_EQ(points.rows(), 6);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm) << ": " << result.message;
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    if (result.hull.empty()) continue;  // pqh-fast's outside path builds no hull
+    // The old lever reported point 12 0.054 beyond the thin facet; what remains is the 5.2e-12.
+    for (const HullIssue& issue : check_hull(points, result, options).failures) {
+      if (issue.failure != HullFailure::point_outside_facet) continue;
+      const Facet& facet = result.hull[static_cast<std::size_t>(issue.facet)];
+      EXPECT_LT(facet.normal.dot(points.col(issue.other)) - facet.offset, 1e-10) << to_string(algorithm) << ": " << issue.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pqh

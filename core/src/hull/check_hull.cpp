@@ -38,28 +38,53 @@ std::string number(double value) {
 }
 
 // A facet's own rounding: its normal tilts by about eps / h (h: the thinnest height of its vertex
-// simplex, the smallest |R_kk| of a QR of its edges), which moves distances measured at a lever
-// L from its vertices by eps * L / h. Rounding-level non-convexity between nearly coplanar, thin
-// facets (a grasp's ellipse of k coplanar wrenches makes many) stays within that, a real defect not.
-double facet_tolerance(const Points& points, const Facet& facet, double eps, double factor, double extra) {
-  const Eigen::Index d = points.rows();
-  Eigen::MatrixXd edges(d, d - 1);
-  double lever = 0.0;
-  for (Eigen::Index c = 0; c < d; ++c) {
-    lever = std::max(lever, (points.col(facet.vertices[static_cast<std::size_t>(c)]) -
-                             facet.offset * facet.normal).norm());
-    if (c > 0) edges.col(c - 1) = points.col(facet.vertices[static_cast<std::size_t>(c)]) - points.col(facet.vertices[0]);
+// simplex, the smallest |R_kk| of a QR of its edges), which moves a distance measured at a point q
+// by eps * |q - c| / h, c being the vertex centroid the hyperplane pivots on; its offset moves by
+// eps * L / h, L the vertices' distance from the origin's foot. Rounding-level non-convexity
+// between nearly coplanar, thin facets (a grasp's ellipse of k coplanar wrenches makes many) stays
+// within that, a real defect not. The lever is the point's own: a fixed L understated the far
+// vertex of a neighbour of a 1e-10-thin facet on a nudged 4 x 4 grasp (0.054 beyond at a tolerance
+// of 0.049 with lever L, corpus/open-findings/quality_diff-nudged-4x4-grasp.bin), whose answer is exact.
+class FacetTolerance {
+ public:
+  FacetTolerance() = default;
+  FacetTolerance(const Points& points, const Facet& facet, double eps, double factor, double extra)
+      : scale_(factor * eps), extra_(extra) {
+    const Eigen::Index d = points.rows();
+    Eigen::MatrixXd edges(d, d - 1);
+    centroid_ = Eigen::VectorXd::Zero(d);
+    for (Eigen::Index c = 0; c < d; ++c) {
+      const auto vertex = points.col(facet.vertices[static_cast<std::size_t>(c)]);
+      lever_ = std::max(lever_, (vertex - facet.offset * facet.normal).norm());
+      centroid_ += vertex;
+      if (c > 0) edges.col(c - 1) = vertex - points.col(facet.vertices[0]);
+    }
+    centroid_ /= static_cast<double>(d);
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(edges);
+    double height = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < d - 1; ++k) height = std::min(height, std::abs(qr.matrixQR()(k, k)));
+    inverse_height_ = height > 0.0 ? 1.0 / height : std::numeric_limits<double>::infinity();
   }
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(edges);
-  double height = std::numeric_limits<double>::infinity();
-  for (Eigen::Index k = 0; k < d - 1; ++k) height = std::min(height, std::abs(qr.matrixQR()(k, k)));
-  const double tilt = height > 0.0 ? lever / height : std::numeric_limits<double>::infinity();
-  return factor * eps * (1.0 + tilt) + extra;
-}
+  /// For the offset and for points near the facet's vertices.
+  [[nodiscard]] double base() const { return scale_ * (1.0 + lever_ * inverse_height_) + extra_; }
+  /// For a distance measured at q.
+  template <typename Vector>
+  [[nodiscard]] double at(const Vector& q) const {
+    const double lever = std::max(lever_, (q - centroid_).norm());
+    return scale_ * (1.0 + lever * inverse_height_) + extra_;
+  }
+
+ private:
+  double scale_{0.0};
+  double extra_{0.0};
+  double lever_{0.0};
+  double inverse_height_{0.0};
+  Eigen::VectorXd centroid_;
+};
 
 // Vertex indices and normal: everything the geometric checks below rely on.
 bool check_facet(const Points& points, const Facet& facet, std::int32_t k, double eps,
-                 const CheckHullOptions& check, double& tolerance, Collector& out) {
+                 const CheckHullOptions& check, FacetTolerance& tolerance, Collector& out) {
   const auto d = static_cast<std::size_t>(points.rows());
   std::vector<std::int32_t> sorted = facet.vertices;
   std::sort(sorted.begin(), sorted.end());
@@ -73,25 +98,25 @@ bool check_facet(const Points& points, const Facet& facet, std::int32_t k, doubl
     out.add(HullFailure::bad_normal, k, -1, "facet " + std::to_string(k) + " has a bad normal");
     return false;
   }
-  tolerance = facet_tolerance(points, facet, eps, check.tolerance_factor, check.extra_tolerance);
+  tolerance = FacetTolerance(points, facet, eps, check.tolerance_factor, check.extra_tolerance);
   for (std::int32_t v : facet.vertices) {
     const double off = std::abs(signed_distance(facet, points, v));
-    if (off > tolerance) {
+    if (off > tolerance.at(points.col(v))) {
       out.add(HullFailure::vertex_off_hyperplane, k, v,
               "vertex " + std::to_string(v) + " of facet " + std::to_string(k) + " is " + number(off) +
-                  " off its hyperplane (tolerance " + number(tolerance) + ")");
+                  " off its hyperplane (tolerance " + number(tolerance.at(points.col(v))) + ")");
     }
   }
   return true;
 }
 
 void check_links(const Points& points, const std::vector<Facet>& hull, const std::vector<bool>& valid,
-                 const std::vector<double>& tolerances, Collector& out) {
+                 const std::vector<FacetTolerance>& tolerances, Collector& out) {
   const auto size = static_cast<std::int32_t>(hull.size());
   for (std::int32_t k = 0; k < size && !out.full(); ++k) {
     if (!valid[static_cast<std::size_t>(k)]) continue;
     const Facet& facet = hull[static_cast<std::size_t>(k)];
-    const double tolerance = tolerances[static_cast<std::size_t>(k)];
+    const FacetTolerance& tolerance = tolerances[static_cast<std::size_t>(k)];
     if (facet.neighbours.size() != facet.vertices.size()) {
       out.add(HullFailure::broken_neighbour_link, k, -1, "facet " + std::to_string(k) + " lacks neighbour links");
       continue;
@@ -121,10 +146,10 @@ void check_links(const Points& points, const std::vector<Facet>& hull, const std
         continue;
       }
       const double beyond = signed_distance(facet, points, far);
-      if (beyond > tolerance) {
+      if (beyond > tolerance.at(points.col(far))) {
         out.add(HullFailure::non_convex_ridge, k, g,
                 pair + ": far vertex " + std::to_string(far) + " lies " + number(beyond) +
-                    " beyond (tolerance " + number(tolerance) + ")");
+                    " beyond (tolerance " + number(tolerance.at(points.col(far))) + ")");
       }
     }
   }
@@ -168,7 +193,7 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
     return result;
   }
   std::vector<bool> valid(hull.size());
-  std::vector<double> tolerances(hull.size(), 0.0);
+  std::vector<FacetTolerance> tolerances(hull.size());
   for (std::size_t k = 0; k < hull.size(); ++k) {
     valid[k] = check_facet(points, hull[k], static_cast<std::int32_t>(k), eps, check, tolerances[k], out);
   }
@@ -196,9 +221,8 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
   for (std::int32_t k = 0; k < count && !out.full(); ++k) {
     const Facet& facet = hull[static_cast<std::size_t>(k)];
     if (!valid[static_cast<std::size_t>(k)]) continue;
-    const double tolerance = tolerances[static_cast<std::size_t>(k)];
     const double beyond = facet.normal.dot(centroid) - facet.offset;
-    if (beyond > tolerance) {
+    if (beyond > tolerances[static_cast<std::size_t>(k)].at(centroid)) {
       out.add(HullFailure::wrong_orientation, k, -1,
               "facet " + std::to_string(k) + " has the vertex centroid " + number(beyond) + " beyond it");
     }
@@ -207,13 +231,13 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
   for (std::int32_t k = 0; k < count && !out.full(); ++k) {
     const Facet& facet = hull[static_cast<std::size_t>(k)];
     if (!valid[static_cast<std::size_t>(k)]) continue;
-    const double tolerance = tolerances[static_cast<std::size_t>(k)];
+    const FacetTolerance& tolerance = tolerances[static_cast<std::size_t>(k)];
     for (std::int32_t p = 0; p < points.cols(); ++p) {
       const double beyond = signed_distance(facet, points, p);
-      if (beyond > tolerance && !waiting[static_cast<std::size_t>(p)]) {
+      if (beyond > tolerance.at(points.col(p)) && !waiting[static_cast<std::size_t>(p)]) {
         out.add(HullFailure::point_outside_facet, k, p,
                 "point " + std::to_string(p) + " lies " + number(beyond) + " beyond facet " + std::to_string(k) +
-                    " and in no outside set (tolerance " + number(tolerance) + ")");
+                    " and in no outside set (tolerance " + number(tolerance.at(points.col(p))) + ")");
         break;
       }
     }
@@ -241,21 +265,21 @@ HullCheck check_hull(const Points& points, const Result& result, const Options& 
     if (vertices == wanted) nearest = &facet;
   }
   Collector out(outcome, check.max_failures + 3);
-  const double tolerance =
-      nearest ? facet_tolerance(points, *nearest, eps, widened.tolerance_factor, widened.extra_tolerance) : 0.0;
+  const FacetTolerance tolerance =
+      nearest ? FacetTolerance(points, *nearest, eps, widened.tolerance_factor, widened.extra_tolerance) : FacetTolerance();
   if (nearest == nullptr) {
     out.add(HullFailure::lemma2_violation, -1, -1, "nearest_facet is not a facet of the hull");
   } else if (!nearest->outside_set.empty()) {
     out.add(HullFailure::lemma2_violation, -1, -1,
             "nearest_facet still has " + std::to_string(nearest->outside_set.size()) + " outside points");
-  } else if (nearest->offset > smallest + tolerance) {
+  } else if (nearest->offset > smallest + tolerance.base()) {
     out.add(HullFailure::lemma2_violation, -1, -1,
             "nearest_facet's offset " + number(nearest->offset) + " exceeds the smallest " + number(smallest));
   } else {
     // Lemma 2 proper: no input point beyond the nearest facet, wherever it waits.
     for (std::int32_t p = 0; p < points.cols(); ++p) {
       const double beyond = signed_distance(*nearest, points, p);
-      if (beyond > tolerance) {
+      if (beyond > tolerance.at(points.col(p))) {
         out.add(HullFailure::lemma2_violation, -1, p,
                 "point " + std::to_string(p) + " lies " + number(beyond) + " beyond nearest_facet");
         break;
