@@ -18,27 +18,33 @@ set title 'points added'
 plot 'fig6.csv' using 'index':'quickhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
      'fig6.csv' using 'index':'pqh-heap_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
      'fig6.csv' using 'index':'qhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
 set title 'hyperplanes created'
 plot 'fig6.csv' using 'index':'quickhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
      'fig6.csv' using 'index':'pqh-heap_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
      'fig6.csv' using 'index':'qhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
 set title 'compute seconds'
 plot 'fig6.csv' using 'index':'quickhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
      'fig6.csv' using 'index':'pqh-heap_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
      'fig6.csv' using 'index':'qhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
 set title 'qhull / ours: points added'
 plot 'fig6.csv' using 'index':'quickhull_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig6.csv' using 'index':'pqh-heap_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+     'fig6.csv' using 'index':'pqh-heap_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
 set title 'qhull / ours: hyperplanes created'
 plot 'fig6.csv' using 'index':'quickhull_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig6.csv' using 'index':'pqh-heap_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+     'fig6.csv' using 'index':'pqh-heap_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
 set title 'qhull / ours: compute seconds'
 plot 'fig6.csv' using 'index':'quickhull_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
      'fig6.csv' using 'index':'pqh_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig6.csv' using 'index':'pqh-heap_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap'
+     'fig6.csv' using 'index':'pqh-heap_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
+     'fig6.csv' using 'index':'pqh-fast_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
 unset multiplot
