@@ -223,20 +223,27 @@ bool Engine<D>::collect_beyond(std::int32_t slot) {
       source.furthest = -1;
       source.furthest_distance = 0.0;
     } else if (lost_furthest) {
-      source.furthest_distance = -INFINITY;
-      for (std::int32_t index : set) {
-        const double height = distance(source, index);
-        if (height > source.furthest_distance) {
-          source.furthest_distance = height;
-          source.furthest = index;
-        }
-      }
+      refresh_furthest(source);
     }
   }
   if (candidate.outside_set.empty()) return false;
   ++outside_facets_;
   queue_.emplace_back(slot, candidate.generation);
   return true;
+}
+
+// The furthest point of a facet's outside set, after points left it (0 and -1 when it is empty).
+template <int D>
+void Engine<D>::refresh_furthest(FacetRecord<D>& facet) {
+  facet.furthest = -1;
+  facet.furthest_distance = facet.outside_set.empty() ? 0.0 : -INFINITY;
+  for (std::int32_t index : facet.outside_set) {
+    const double height = distance(facet, index);
+    if (height > facet.furthest_distance) {
+      facet.furthest_distance = height;
+      facet.furthest = index;
+    }
+  }
 }
 
 // pqh-heap: entries of released (or recycled) slots are stale and skipped.

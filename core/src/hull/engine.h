@@ -91,6 +91,7 @@ class Engine final : public PartialHull {
   std::int32_t nearest_by_scan() const;
   std::int32_t nearest_by_heap();
   bool collect_beyond(std::int32_t slot);
+  void refresh_furthest(FacetRecord<D>& facet);
   void add_facet_counts(std::int32_t slot);
   void remove_facet_counts(std::int32_t slot);
   void queue_if_outside(std::int32_t slot);

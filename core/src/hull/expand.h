@@ -185,16 +185,7 @@ void Engine<D>::skip_apex(std::int32_t facet, std::int32_t apex) {
   FacetRecord<D>& record = arena_[facet];
   std::vector<std::int32_t>& set = record.outside_set;
   set.erase(std::find(set.begin(), set.end(), apex));
-  record.furthest = -1;
-  record.furthest_distance = -INFINITY;
-  for (std::int32_t index : set) {
-    const double height = distance(record, index);
-    if (height > record.furthest_distance) {
-      record.furthest_distance = height;
-      record.furthest = index;
-    }
-  }
-  if (set.empty()) record.furthest_distance = 0.0;
+  refresh_furthest(record);
   add_facet_counts(facet);
   skipped_.push_back(apex);
   ++stats_.iterations;
