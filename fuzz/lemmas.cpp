@@ -42,15 +42,20 @@ class LemmaWatcher : public Observer {
       if (facet.vertices.size() != static_cast<std::size_t>(points_.rows())) {
         fuzz::finding("lemmas", "a partial facet without d vertices", points_);
       }
-      // The inner side is where the other partial-hull vertices are: any vertex off the plane.
-      int inner = 0;
+      // The inner side is where the partial hull lies: the exact side of its deepest vertex below
+      // the facet. (Any vertex off the plane was taken before; on a 4-D cube with a vertex nudged
+      // 3e-16 from another, corpus/lemmas/regression-lemma1-inner-reference.bin, a vertex of a
+      // neighbouring facet lay 1e-16 on the outer side, and the origin, 0.5 inside, was reported
+      // outside.)
+      std::int32_t deepest = -1;
+      double depth = 0.0;
       for (const Facet& other : facets) {
         for (std::int32_t v : other.vertices) {
-          inner = exact_side(points_, facet, points_.col(v));
-          if (inner != 0) break;
+          const double height = facet.normal.dot(points_.col(v)) - facet.offset;
+          if (height < depth) depth = height, deepest = v;
         }
-        if (inner != 0) break;
       }
+      const int inner = deepest < 0 ? 0 : exact_side(points_, facet, points_.col(deepest));
       const int origin_side = exact_side(points_, facet, origin);
       if (inner == 0 || origin_side != inner) {
         fuzz::finding("lemmas", "Lemma 1 switch with the origin not strictly inside the partial hull (facet offset " +

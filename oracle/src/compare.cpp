@@ -45,6 +45,11 @@ Agreement compare(const Points& points, const Result& claim, const ExactResult& 
   }
   agreement.scale = points.size() == 0 ? 0.0 : points.cwiseAbs().maxCoeff();
   agreement.tolerance = options.agreement_factor * agreement.scale;
+  // At s < 5e-315 that product is 0, while no double answer can be closer than a subnormal
+  // spacing to an exact value that is not a double (quality_diff: s ~ 1e-319, the answer one
+  // spacing, 4.9e-324, from the exact one; corpus/quality_diff/regression-subnormal-agreement.bin).
+  // The rule keeps one spacing, the resolution of the answer's own type, as the core's bound does.
+  if (agreement.scale > 0.0) agreement.tolerance = std::max(agreement.tolerance, std::numeric_limits<double>::denorm_min());
   try {
     const mpq_class squared(exact.squared_distance);
     agreement.error = exact.sign == 0 ? std::fabs(claim.quality)

@@ -57,6 +57,9 @@ class Checker {
     }
     d_ = static_cast<int>(points_.rows());
     verdict_.tolerance = options_.agreement_factor * scale_of(points_);
+    // At least one subnormal spacing, as in compare(): below s ~ 5e-315 the product is 0, finer
+    // than any double answer can be.
+    if (scale_of(points_) > 0.0) verdict_.tolerance = std::max(verdict_.tolerance, std::numeric_limits<double>::denorm_min());
     tolerance_ = detail::to_rational(verdict_.tolerance);
     if (!std::isfinite(claim_.quality) || !(claim_.error_bound >= 0.0)) {
       fail(Failure::invalid_claim, "quality " + number(claim_.quality) + " or error_bound " +

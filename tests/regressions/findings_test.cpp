@@ -245,5 +245,24 @@ TEST(Regression, NudgedGraspThinFacetIsCheckedWithThePointsOwnLever) {
   }
 }
 
+// Found by quality_diff (60 s, -seed=4740, on 4740f6c): points at s ~ 1e-319, where 1e-9 s is 0 in
+// doubles. The core's answer was one subnormal spacing (4.9e-324) from the exact one, within its
+// own bound, and compare() and verify() demanded an error of 0. Their tolerance is now at least
+// one spacing, the resolution of any double answer.
+TEST(Regression, SubnormalScaleAgreementKeepsOneSpacing) {
+  const Points points = decoded("corpus/quality_diff/regression-subnormal-agreement.bin");
+  ASSERT_GT(points.cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_EQ(1e-9 * points.cwiseAbs().maxCoeff(), 0.0) << "the premise: 1e-9 s underflows";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_EQ(agreement.tolerance, std::numeric_limits<double>::denorm_min());
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+}
+
 }  // namespace
 }  // namespace pqh
