@@ -172,12 +172,12 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // The rule for a pinch that absorption cannot repair: the apex is set aside, as qhull sets aside
 // a point it cannot add without a merge, and the expansion loop goes on without it. The case that
 // forced it is a 3-contact, 8-edge grasp with one coordinate nudged by 9.3e-10 (the degeneracy
-// mutator; corpus/quality_diff/regression-pinched-horizon.bin): point 0 sees a visible region
+// mutator; corpus/open-findings/quality_diff-pinched-horizon.bin): point 0 sees a visible region
 // whose cone would share a sub-ridge among four new facets. The point is out of every outside set
 // from then on, so each skip ends one point's part in the run and the loop still terminates. The
-// hull built is that of the other points: run() measures how far the skipped points lie beyond its
-// final facets (EngineOutput::skipped_reach) and the caller widens the error bound by it, while
-// the inside bound's reach() already counts every input point.
+// hull built is that of the other points. Inside, the bound's reach() already counts every input
+// point; outside, run() records nearest's offset plus its reach (EngineOutput::skipped_reach),
+// which the caller adds when the min-norm point cannot separate the origin.
 template <int D>
 void Engine<D>::skip_apex(std::int32_t facet, std::int32_t apex) {
   for (std::int32_t slot : visible_) arena_[slot].visible = false;
