@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace pqh {
 namespace {
@@ -196,9 +197,19 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   }
   const std::int64_t cap = options.iteration_factor * (n + d) + 1000;
   const double target = options.optimality_tolerance * scaled_s;
+  // Wolfe's norm decreases strictly every major cycle, but by only about gap^2 / |p - x|^2,
+  // which rounding hides once the gap nears sqrt(u) * s: 8 points whose nearest face holds five
+  // points, two more within 1e-9 of it, stalled with a certified width of 2.8e-9 s
+  // (corpus/lemmas/regression-wolfe-stall-certificate.bin). So up to d + 1 steps in a row that
+  // keep |x|^2 are still taken (a step that raises it ends the run), and the run returns the
+  // corral with the narrowest certificate seen since the stall began. Any corral's certificate
+  // is honest, so the choice only sharpens the bound.
+  std::optional<Corral> best;
+  Eigen::Index stalls = 0;
   while (true) {
     const std::int32_t most_opposed = scan(q, corral);
     result.distance_tests += n;
+    if (best && corral.kkt_bound < best->kkt_bound) best = corral;
 #if PQH_MUTANT_wolfe_stops_early  // mutant: Wolfe stops after its first major cycle
     if (corral.kkt_bound <= target || result.iterations >= 1) break;
 #else
@@ -218,12 +229,16 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     Corral candidate = corral;
     candidate.indices.push_back(most_opposed);
     candidate.weights.push_back(0.0);
-    // Wolfe's norm decreases strictly every major cycle; when rounding stops that, the previous
-    // corral is the best this precision can do, and its certificate keeps the bound honest.
     if (!minor_cycles(q, options, candidate)) break;
-    if (!(candidate.squared_norm < corral.squared_norm)) break;
+    if (candidate.squared_norm < corral.squared_norm) {
+      stalls = 0;
+    } else {
+      if (candidate.squared_norm > corral.squared_norm || ++stalls > d + 1) break;
+      if (!best) best = corral;
+    }
     corral = std::move(candidate);
   }
+  if (best && best->kkt_bound < corral.kkt_bound) corral = std::move(*best);
 
   const double rounding =
       options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * scaled_s;

@@ -11,6 +11,7 @@
 
 #include "codec.h"
 #include "pqh/check_hull.h"
+#include "pqh/min_norm.h"
 #include "pqh/oracle.h"
 #include "pqh/points.h"
 #include "pqh/quality.h"
@@ -261,6 +262,35 @@ TEST(Regression, SubnormalScaleAgreementKeepsOneSpacing) {
     EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
     const oracle::Verdict verdict = oracle::verify(points, result);
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+}
+
+// Found by lemmas (60 s runs, -seed=20261216 on d0b1a68 and -seed=44 on 0044ae0): 8 points in 3-D,
+// point-symmetric with collinear triples through the centre, whose nearest face holds five points
+// and two more lie within 1e-9 of it. Wolfe's algorithm stopped when a major cycle no longer
+// lowered |x|^2 in doubles (the decrease is about gap^2), with a certified width of 2.4e-9 s, and
+// verify() rejected the witness (its tolerance is 1e-9 s). Steps that keep |x|^2 are now taken up to
+// d + 1 in a row, keeping the narrowest certificate: both sets reach the exact support.
+TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
+  for (const char* file : {"corpus/lemmas/regression-wolfe-stall-certificate.bin",
+                           "corpus/lemmas/regression-wolfe-stall-certificate-2.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_EQ(points.rows(), 3) << file;
+    const double s = points.cwiseAbs().maxCoeff();
+    const MinNormResult wolfe = min_norm_point(points);
+    ASSERT_EQ(wolfe.status, Status::ok) << file;
+    EXPECT_LT(wolfe.error_bound, 1e-12 * s) << file << ": the stall left a width of 2.4e-9 s";
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_LT(exact.quality, 0.0) << file << ": the premise, the origin outside";
+    EXPECT_LE(std::abs(wolfe.distance + exact.quality), wolfe.error_bound) << file;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      const Result result = quality(points, algorithm);
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << file << " " << to_string(algorithm) << "\n" << failures(agreement.findings);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+    }
   }
 }
 
