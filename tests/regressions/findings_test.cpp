@@ -176,72 +176,46 @@ TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
   }
 }
 
-// Found by quality_diff (30-minute campaign on 1ddd271): a 3-contact, 8-edge grasp with one
-// coordinate nudged by 9.3e-10, the origin 0.354 outside. Expanding point 0 met a pinched visible
-// region that absorption could not repair, and the engine returned numerical_failure. The apex is
-// now set aside (skip_apex) and reported in skipped_points; the answer is the exact distance, and
-// check_hull() accepts the set-aside points beyond the final facets. (Still open, and why the file
-// stays in open-findings/: the full hull is locally non-convex by 4.5e-3 at a thin facet built in
-// an earlier expansion, which check_hull() reports as non_convex_ridge.)
-TEST(Regression, PinchedHorizonSetsTheApexAside) {
-  const Points points = decoded("corpus/open-findings/quality_diff-pinched-horizon.bin");
-  ASSERT_EQ(points.rows(), 6);
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  ASSERT_LT(exact.quality, 0.0) << "the premise: the origin is outside";
-  Options options;
-  options.keep_hull = true;
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm, options);
-    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm) << ": " << result.message;
-    EXPECT_FALSE(result.skipped_points.empty()) << to_string(algorithm) << ": the premise, a pinch";
-    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
-    const oracle::Agreement agreement = oracle::compare(points, result, exact);
-    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
-    // The set-aside points lie beyond final facets and are not reported as
-    // lost; the hull vertices the non-convexity puts beyond a neighbour still are (the open part).
-    const HullCheck check = check_hull(points, result, options);
-    for (const HullIssue& issue : check.failures) {
-      if (issue.failure != HullFailure::point_outside_facet) continue;
-      for (const std::int32_t skipped : result.skipped_points) {
-        EXPECT_NE(issue.other, skipped) << to_string(algorithm) << ": " << issue.message;
+// Found by quality_diff (30-minute campaign on 1ddd271) and by the gate's CI fuzz smoke
+// (-seed=1 -runs=200 on ed3261c): a 3-contact, 8-edge grasp nudged by 9.3e-10 and a 4-contact,
+// 4-edge grasp nudged by 5.8e-11, the origin 0.354 and 0.110 outside. The first returned
+// numerical_failure (a pinched visible region), then, with the apex set aside, a full hull
+// locally non-convex by 7.8e-2 at a 1e-10-thin facet; the second a ridge concave by 5.2e-12 at a
+// thickness of 4.3e-12, and a neighbour's far vertex 0.054 beyond a thin facet, which check_hull()
+// measured with the wrong lever. A cone that would be concave beyond its facets' thickness, where
+// absorbing cannot repair it, now sets its apex aside (Engine::absorb_for_convexity), and
+// check_hull() measures a thin facet's tilt with the checked point's own lever. Both hulls are
+// now convex and every answer exact.
+TEST(Regression, DentedConeSetsTheApexAside) {
+  for (const char* file : {"corpus/quality_diff/regression-pinched-horizon.bin",
+                           "corpus/quality_diff/regression-nudged-4x4-grasp.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_EQ(points.rows(), 6) << file;
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_LT(exact.quality, 0.0) << file << ": the premise, the origin outside";
+    Options options;
+    options.keep_hull = true;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      const std::string name = std::string(file) + " " + std::string(to_string(algorithm));
+      const Result result = quality(points, algorithm, options);
+      ASSERT_EQ(result.status, Status::ok) << name << ": " << result.message;
+      EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << name;
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << name << "\n" << failures(agreement.findings);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << name << "\n" << failures(verdict.findings);
+      if (algorithm == Algorithm::pqh_fast) continue;  // its outside path builds no hull
+      EXPECT_FALSE(result.skipped_points.empty()) << name << ": the premise, an apex set aside";
+      const HullCheck check = check_hull(points, result, options);
+      EXPECT_TRUE(check.ok()) << name << "\n" << check.summary();
+      // The set-aside points do lie beyond the hull: a check not told about them reports them.
+      bool skipped_reported = false;
+      for (const HullIssue& issue : check_hull(points, result.hull, options, CheckHullOptions{}).failures) {
+        if (issue.failure != HullFailure::point_outside_facet) continue;
+        for (const std::int32_t skipped : result.skipped_points) skipped_reported = skipped_reported || issue.other == skipped;
       }
-    }
-    CheckHullOptions blind;
-    bool skipped_reported = false;
-    for (const HullIssue& issue : check_hull(points, result.hull, options, blind).failures) {
-      if (issue.failure != HullFailure::point_outside_facet) continue;
-      for (const std::int32_t skipped : result.skipped_points) skipped_reported = skipped_reported || issue.other == skipped;
-    }
-    EXPECT_TRUE(skipped_reported) << to_string(algorithm) << ": the premise, skipped points beyond the hull";
-  }
-}
-
-// Found by the gate's CI fuzz smoke (quality_diff, -seed=1 -runs=200) on ed3261c: a 4-contact,
-// 4-edge grasp with one coordinate nudged by 5.8e-11, the origin 0.110 outside. The answer was
-// always exact; check_hull() reported the far vertex of a neighbour 0.054 beyond a 1e-10-thin
-// facet at a tolerance of 0.049, because it measured the tilt of that facet's normal with the
-// lever of its own vertices. The lever is now the checked point's distance from the facet's
-// vertex centroid, and that report is gone. (Still open, and why the file stays in
-// open-findings/: a 5.2e-12 non-convexity at a well-shaped facet, 1.2 times its tolerance.)
-TEST(Regression, NudgedGraspThinFacetIsCheckedWithThePointsOwnLever) {
-  const Points points = decoded("corpus/open-findings/quality_diff-nudged-4x4-grasp.bin");
-  ASSERT_EQ(points.rows(), 6);
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  Options options;
-  options.keep_hull = true;
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
-    const Result result = quality(points, algorithm, options);
-    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm) << ": " << result.message;
-    const oracle::Agreement agreement = oracle::compare(points, result, exact);
-    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
-    if (result.hull.empty()) continue;  // pqh-fast's outside path builds no hull
-    // The old lever reported point 12 0.054 beyond the thin facet; what remains is the 5.2e-12.
-    for (const HullIssue& issue : check_hull(points, result, options).failures) {
-      if (issue.failure != HullFailure::point_outside_facet) continue;
-      const Facet& facet = result.hull[static_cast<std::size_t>(issue.facet)];
-      EXPECT_LT(facet.normal.dot(points.col(issue.other)) - facet.offset, 1e-10) << to_string(algorithm) << ": " << issue.message;
+      EXPECT_TRUE(skipped_reported) << name << ": the premise, skipped points beyond the hull";
     }
   }
 }
@@ -290,6 +264,33 @@ TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
       EXPECT_TRUE(agreement.agree) << file << " " << to_string(algorithm) << "\n" << failures(agreement.findings);
       const oracle::Verdict verdict = oracle::verify(points, result);
       EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+    }
+  }
+}
+
+// Found by quality_diff (60 s runs on d0b1a68 and 0044ae0): a cluster within 1 of the origin plus
+// one point at 3.4e8, and 8 subnormal points of which one is 1e9 times further out than the rest.
+// Every facet of such a needle-shaped hull is thin next to degenerate_height (1e-7 s), so the
+// first expansion absorbed all the facets of the initial simplex, found no horizon and returned
+// numerical_failure. Absorption now always leaves one facet outside the visible region.
+TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
+  for (const char* file : {"corpus/quality_diff/regression-needle-no-horizon.bin",
+                           "corpus/quality_diff/regression-subnormal-no-horizon.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_EQ(points.rows(), 3) << file;
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    Options options;
+    options.keep_hull = true;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm, options);
+      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << file << " " << to_string(algorithm) << "\n" << failures(agreement.findings);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+      const HullCheck check = check_hull(points, result, options);
+      EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
     }
   }
 }

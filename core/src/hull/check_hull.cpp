@@ -44,7 +44,7 @@ std::string number(double value) {
 // between nearly coplanar, thin facets (a grasp's ellipse of k coplanar wrenches makes many) stays
 // within that, a real defect not. The lever is the point's own: a fixed L understated the far
 // vertex of a neighbour of a 1e-10-thin facet on a nudged 4 x 4 grasp (0.054 beyond at a tolerance
-// of 0.049 with lever L, corpus/open-findings/quality_diff-nudged-4x4-grasp.bin), whose answer is exact.
+// of 0.049 with lever L, corpus/quality_diff/regression-nudged-4x4-grasp.bin), whose answer is exact.
 class FacetTolerance {
  public:
   FacetTolerance() = default;

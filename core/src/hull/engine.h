@@ -83,6 +83,8 @@ class Engine final : public PartialHull {
   void grow_visible(std::int32_t apex);
   bool build_horizon(std::int32_t apex);
   bool pair_by_hash();
+  template <typename Absorb>
+  bool absorb_for_convexity(const Absorb& absorb);
   bool build_cone(std::int32_t apex, EngineOutput& output);
   void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
@@ -172,6 +174,7 @@ class Engine final : public PartialHull {
   std::vector<HashSlot> table_;
   std::uint32_t table_stamp_{0};
   bool pinched_{false};
+  bool dented_{false};  ///< the cone would be concave beyond thickness, and absorbing cannot help
   std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside
 };
 

@@ -26,7 +26,7 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
   do {
     grow_visible(apex);
   } while (build_horizon(apex));
-  if (!horizon_.empty() && pinched_) {
+  if (!horizon_.empty() && (pinched_ || dented_)) {
     skip_apex(facet, apex);
     return true;
   }
@@ -83,7 +83,11 @@ void Engine<D>::grow_visible(std::int32_t apex) {
 // be meaningless (qhull itself fails there with QH6271). An apex clearly below N is not absorbed:
 // coning over N's ridges from below its hyperplane leaves N's far vertices outside the new hull,
 // by far more than the apex's depth (bar grasp 182 with k = 32 edges: 8e-9 deep, 1.8e-5 out). The
-// thin facet is built then, with the thickness its conditioning gives it (set_plane).
+// thin facet is built then, with the thickness its conditioning gives it (set_plane). The same
+// happens when absorbing would leave no facet outside the visible region, hence no horizon: a
+// cluster 3e-9 s across with one far point makes every facet of the needle-shaped hull thin, and
+// the first apex absorbed all four facets of the initial simplex
+// (corpus/quality_diff/regression-needle-no-horizon.bin).
 template <int D>
 bool Engine<D>::build_horizon(std::int32_t apex) {
   horizon_.clear();
@@ -106,6 +110,7 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   const auto absorb = [&](std::int32_t slot) {
     FacetRecord<D>& beyond = arena_[slot];
     if (beyond.visible || beyond.apex_distance < -beyond.thickness) return false;
+    if (static_cast<std::int64_t>(visible_.size()) + 1 >= arena_.live_count()) return false;
     beyond.visible = true;
     visible_.push_back(slot);
     absorbed = true;
@@ -150,7 +155,8 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
     }
   }
   pinched_ = false;
-  if (pair_by_hash()) return false;
+  dented_ = false;
+  if (pair_by_hash()) return absorb_for_convexity(absorb);
   // A key seen other than twice: sort to find the groups, and absorb what can be absorbed.
   std::sort(sub_ridges_.begin(), sub_ridges_.end());
   for (std::size_t i = 0; i < sub_ridges_.size();) {
@@ -169,11 +175,73 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   return absorbed;
 }
 
+// The rule for a dented cone: two new facets sharing a sub-ridge through the apex must be convex
+// there, as must a new facet and the facet beyond its ridge, to within the new facet's thickness.
+// A thin new facet (built when the apex lies clearly below the facet beyond, see build_horizon)
+// can tilt its neighbours' dent past that: a 4-contact, 4-edge grasp nudged by 5.8e-11 ended with
+// a ridge concave by 5.2e-12 at a thickness of 2e-12, and a 3-contact, 8-edge grasp nudged by
+// 9.3e-10 with one concave by 7.8e-2 (corpus/quality_diff/regression-nudged-4x4-grasp.bin and
+// regression-pinched-horizon.bin). A facet beyond the dent that the apex lies above (in doubles)
+// is absorbed, as qhull merges a coplanar horizon facet, and the horizon is built again; one the
+// apex lies on or below stays (coning over it from below would leave its far vertices outside).
+// When no such facet exists, dented_ makes expand() set the apex aside (skip_apex), as for a pinch:
+// the hull stays convex, and the error bound measures the point's loss. Returns whether it absorbed.
+template <int D>
+template <typename Absorb>
+bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
+  const auto thickness = [&](const Plane<D>& plane) {
+    return plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
+                                  : std::numeric_limits<double>::infinity();
+  };
+  const auto height = [&](const Plane<D>& plane, std::int32_t index) {
+    return dot<D>(plane.normal.data(), point(index)) - plane.offset;
+  };
+  const auto absorb_above = [&](std::int32_t slot) {
+    return arena_[slot].apex_distance > 0.0 && absorb(slot);
+  };
+  bool absorbed = false;
+  for (const auto& [a, b] : pairs_) {
+    const HorizonRidge& ridge_a = horizon_[static_cast<std::size_t>(a.facet)];
+    const HorizonRidge& ridge_b = horizon_[static_cast<std::size_t>(b.facet)];
+    const Plane<D>& plane_a = planes_[static_cast<std::size_t>(a.facet)];
+    const Plane<D>& plane_b = planes_[static_cast<std::size_t>(b.facet)];
+    // Each new facet's vertex opposite the shared sub-ridge is the one the other lacks.
+    const std::int32_t far_a = arena_[ridge_a.visible].vertices[static_cast<std::size_t>(a.slot)];
+    const std::int32_t far_b = arena_[ridge_b.visible].vertices[static_cast<std::size_t>(b.slot)];
+    stats_.distance_tests += 2;
+    if (height(plane_a, far_b) > thickness(plane_a) || height(plane_b, far_a) > thickness(plane_b)) {
+      const bool first = absorb_above(ridge_a.beyond);
+      const bool second = absorb_above(ridge_b.beyond);
+      absorbed = absorbed || first || second;
+      dented_ = dented_ || !(first || second);
+    }
+  }
+  for (std::size_t k = 0; k < horizon_.size(); ++k) {
+    const HorizonRidge& ridge = horizon_[k];
+    const FacetRecord<D>& beyond = arena_[ridge.beyond];
+    if (beyond.visible || !(beyond.apex_distance > 0.0)) continue;
+    // The beyond facet's vertex off the ridge: the one the visible facet lacks.
+    const auto& own = arena_[ridge.visible].vertices;
+    for (std::int32_t vertex : beyond.vertices) {
+      if (std::find(own.begin(), own.end(), vertex) != own.end()) continue;
+      ++stats_.distance_tests;
+      if (height(planes_[k], vertex) > thickness(planes_[k])) {
+        const bool repaired = absorb_above(ridge.beyond);
+        absorbed = absorbed || repaired;
+        dented_ = dented_ || !repaired;
+      }
+      break;
+    }
+  }
+  return absorbed;
+}
+
 // The rule for a pinch that absorption cannot repair: the apex is set aside, as qhull sets aside
 // a point it cannot add without a merge, and the expansion loop goes on without it. The case that
 // forced it is a 3-contact, 8-edge grasp with one coordinate nudged by 9.3e-10 (the degeneracy
-// mutator; corpus/open-findings/quality_diff-pinched-horizon.bin): point 0 sees a visible region
-// whose cone would share a sub-ridge among four new facets. The point is out of every outside set
+// mutator; corpus/quality_diff/regression-pinched-horizon.bin, before the dented-cone rule, which
+// now sets another point aside earlier): point 0 saw a visible region whose cone would share a
+// sub-ridge among four new facets. The point is out of every outside set
 // from then on, so each skip ends one point's part in the run and the loop still terminates. The
 // hull built is that of the other points. Inside, the bound's reach() already counts every input
 // point; outside, run() records nearest's offset plus its reach (EngineOutput::skipped_reach),
