@@ -184,9 +184,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.quality = -nearest.distance;
 #endif
       result.error_bound = nearest.error_bound;
-      // A hull that skipped points may miss force closure: unless the min-norm point separates
-      // the origin from all of them, the exact Q may be up to skipped_reach.
-      if (nearest.distance <= nearest.error_bound) result.error_bound += run.skipped_reach;
+      // Unless the min-norm point separates the origin from conv(P), the exact Q may be up to
+      // outside_reach: the hull may lack set-aside points, and a thick facet may be up to its
+      // thickness from supporting (9 points at 1.2e103 with features 1e-6 of that: 1e-7 s,
+      // corpus/lemmas/regression-zero-claim-witness-plane.bin).
+      if (nearest.distance <= nearest.error_bound) result.error_bound += run.outside_reach;
       result.definition4_distance = run.definition4_distance;
       take_witness(nearest, result);
       break;

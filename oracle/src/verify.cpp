@@ -305,7 +305,10 @@ class Checker {
       const double mantissa = mpz_get_d_2exp(&power, sum[static_cast<std::size_t>(k)].get_mpz_t());
       centroid(k) = std::ldexp(mantissa, static_cast<int>(power + integers_.exponent)) / static_cast<double>(integers_.n);
     }
-    const double centroid_norm = std::max(centroid.norm(), std::numeric_limits<double>::min());
+    // stableNorm(): norm() squares the entries, and a centroid of 1.7e-290 (a cross-polytope with
+    // one vertex nudged by 2e-289, corpus/quality_diff/regression-tiny-centroid-norm.bin) squared to 0,
+    // aiming y some 2^59 too far.
+    const double centroid_norm = std::max(centroid.stableNorm(), std::numeric_limits<double>::denorm_min());
     double radius = claim_.quality / 2;
     for (int attempt = 0; attempt < options_.interior_attempts; ++attempt, radius /= 16) {
       // y = -e c with e = 2^k and |y| <= radius; y in conv(P) gives 0 = (y + e c) / (1 + e), a
@@ -368,56 +371,73 @@ class Checker {
     }
   }
 
-  // `zero_claim`: the claim is 0 and the witness need only show the origin within tolerance of
-  // conv(P) (|x*| <= t). Wolfe's criterion is not asked then: a min-norm point computed in doubles
-  // whose length is at the rounding level has a meaningless direction.
-  void check_outside(const mpq_class& claimed, bool zero_claim = false) {
-    verdict_.certificate = "witness";
+  // The claim's witness x* = sum w_i p_i / sum w_i, exactly, in integer units x* = X / D:
+  // |X|^2, D and m = min_j X.q_j. Reports a malformed witness through `report` (a no-op when the
+  // caller only tries the witness).
+  struct ExactWitness {
+    std::vector<mpz_class> numerator;
+    mpz_class denominator;
+    mpz_class squared;
+    mpz_class lowest;
+  };
+  template <typename Report>
+  bool exact_witness(ExactWitness& witness, const Report& report) {
     const auto& indices = claim_.witness_indices;
     const auto& weights = claim_.witness_weights;
-    if (indices.empty() && !claim_.nearest_facet.empty() && sgn(claimed) > 0) {
-      check_separating_facet(claimed);
-      return;
-    }
     if (indices.empty() || indices.size() != weights.size()) {
-      fail(Failure::invalid_claim, "the witness has " + std::to_string(indices.size()) + " indices and " +
+      report(Failure::invalid_claim, "the witness has " + std::to_string(indices.size()) + " indices and " +
                                        std::to_string(weights.size()) + " weights");
-      return;
+      return false;
     }
     mpq_class total = 0;
     std::vector<mpq_class> lambda;
     for (std::size_t i = 0; i < indices.size(); ++i) {
       if (indices[i] < 0 || indices[i] >= points_.cols() || !std::isfinite(weights[i])) {
-        fail(Failure::invalid_claim, "witness entry " + std::to_string(i) + " (index " + std::to_string(indices[i]) +
+        report(Failure::invalid_claim, "witness entry " + std::to_string(i) + " (index " + std::to_string(indices[i]) +
                                          ", weight " + number(weights[i]) + ") is invalid");
-        return;
+        return false;
       }
       if (weights[i] < 0.0) {
-        fail(Failure::witness_not_in_hull, "witness weight " + number(weights[i]) + " is negative");
-        return;
+        report(Failure::witness_not_in_hull, "witness weight " + number(weights[i]) + " is negative");
+        return false;
       }
       lambda.push_back(detail::to_rational(weights[i]));
       total += lambda.back();
     }
     if (sgn(total) == 0) {
-      fail(Failure::witness_not_in_hull, "the witness weights sum to zero");
-      return;
+      report(Failure::witness_not_in_hull, "the witness weights sum to zero");
+      return false;
     }
     for (mpq_class& l : lambda) l /= total;  // x* = sum w_i p_i / sum w_i exactly
-    std::vector<mpz_class> numerator;
-    mpz_class denominator;
-    detail::common_denominator(integers_, indices, lambda, numerator, denominator);
-    mpz_class squared = 0;
-    for (const mpz_class& c : numerator) mpz_addmul(squared.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());
-    mpz_class lowest;
+    std::vector<mpz_class>& numerator = witness.numerator;
+    detail::common_denominator(integers_, indices, lambda, numerator, witness.denominator);
+    witness.squared = 0;
+    for (const mpz_class& c : numerator) mpz_addmul(witness.squared.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());
     for (std::int64_t j = 0; j < integers_.n; ++j) {
       mpz_class dot = 0;
       for (int k = 0; k < d_; ++k) {
         mpz_addmul(dot.get_mpz_t(), numerator[static_cast<std::size_t>(k)].get_mpz_t(),
                    integers_.column(j)[k].get_mpz_t());
       }
-      if (j == 0 || dot < lowest) lowest = dot;
+      if (j == 0 || dot < witness.lowest) witness.lowest = dot;
     }
+    return true;
+  }
+
+  // `zero_claim`: the claim is 0 and the witness need only show the origin within tolerance of
+  // conv(P) (|x*| <= t). Wolfe's criterion is not asked then: a min-norm point computed in doubles
+  // whose length is at the rounding level has a meaningless direction.
+  void check_outside(const mpq_class& claimed, bool zero_claim = false) {
+    verdict_.certificate = "witness";
+    if (claim_.witness_indices.empty() && !claim_.nearest_facet.empty() && sgn(claimed) > 0) {
+      check_separating_facet(claimed);
+      return;
+    }
+    ExactWitness witness;
+    if (!exact_witness(witness, [this](Failure failure, const std::string& text) { fail(failure, text); })) return;
+    const mpz_class& squared = witness.squared;
+    const mpz_class& denominator = witness.denominator;
+    const mpz_class& lowest = witness.lowest;
     // In integer units x = X / D: U = |x| >= dist, L = min_j x.q_j / |x| = m / |X| <= dist when m > 0,
     // and U - L = (|X|^2 / D - m) / |X| is Wolfe's optimality gap.
     const mpq_class upper2 = detail::scale_squared(mpq_class(squared, denominator * denominator), integers_.exponent);
@@ -476,11 +496,38 @@ class Checker {
       check_flat_claim();
       return;
     }
+    if (witness_plane_supports_zero()) return;
     const ClaimPlane plane = claim_plane();
     if (!plane.valid) return;
     verdict_.certificate = "facet";
     compare_distance(0.0, plane.offset_sign, plane.offset2, "facet offset");
     if (plane.offset_sign <= 0) verdict_.upper_bound = detail::sqrt_directed(plane.violation2, true);
+  }
+
+  // A zero claim proved by its witness alone ("witness-plane"): |x*| <= t gives dist <= t, and when
+  // every point lies within t beyond the plane x*.z = 0 through the origin (min_j x*.p_j / |x*|
+  // >= -t), that plane supports P within t, so Q <= t. It serves where the nearest facet cannot: 9
+  // points at 1.2e103 whose features are 1e-6 of that, 3 at 1e-3, the exact Q -1.3e-3; the hull's
+  // thick facets there are 1e-7 s from supporting, while the witness's plane is within 7e-3
+  // (corpus/lemmas/regression-zero-claim-witness-plane.bin). False sends the caller to the facet.
+  bool witness_plane_supports_zero() {
+    if (claim_.witness_indices.empty()) return false;
+    ExactWitness witness;
+    if (!exact_witness(witness, [](Failure, const std::string&) {})) return false;
+    if (sgn(witness.squared) == 0) return false;  // x* = 0: no direction, and Q >= 0 only
+    const mpq_class length2 = detail::scale_squared(
+        mpq_class(witness.squared, witness.denominator * witness.denominator), integers_.exponent);
+    if (beyond(length2, tolerance_)) return false;
+    double depth = 0.0;  // the points' deepest excursion behind the plane: Q <= depth
+    if (sgn(witness.lowest) < 0) {
+      const mpq_class depth2 = detail::scale_squared(mpq_class(witness.lowest * witness.lowest, witness.squared), integers_.exponent);
+      if (beyond(depth2, tolerance_)) return false;
+      depth = detail::sqrt_directed(depth2, true);
+    }
+    verdict_.certificate = "witness-plane";
+    verdict_.lower_bound = -detail::sqrt_directed(length2, true);
+    verdict_.upper_bound = depth;
+    return true;
   }
 
   // The core called exactly full-dimensional points flat (rounding hides a tiny extent): its

@@ -295,5 +295,63 @@ TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   }
 }
 
+// Found by quality_diff (60 s, -seed=16001, session 4): the 6-D cross-polytope of radius 0.5 with
+// one vertex nudged by 2e-289. Its centroid, 1.7e-290, squared to 0 in Eigen's norm(), so verify()
+// aimed its interior point -2^k c some 2^59 too far and found no certificate for a right answer.
+// The norm is now stableNorm().
+TEST(Regression, TinyCentroidStillGivesAnInteriorCertificate) {
+  const Points points = decoded("corpus/quality_diff/regression-tiny-centroid-norm.bin");
+  // The exact centroid is the nudge over n (the +-0.5 cancel exactly); its square underflows.
+  double nudge = std::numeric_limits<double>::infinity();
+  for (const double value : points.reshaped()) nudge = value != 0.0 ? std::min(nudge, std::abs(value)) : nudge;
+  ASSERT_LT(nudge, 1e-280) << "the premise: a tiny nudge";
+  const double centroid = nudge / static_cast<double>(points.cols());
+  ASSERT_EQ(centroid * centroid, 0.0) << "the premise: the centroid's squared norm underflows";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_GT(exact.quality, 0.0);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+    EXPECT_EQ(verdict.certificate, "facet+positive_combination") << to_string(algorithm);
+  }
+}
+
+// Found by lemmas (60 s, -seed=16002, session 4): 9 points at 1.2e103 whose differences are 1e-6
+// of that, and 3 within 1e-2 of the origin; the exact Q is -1.3e-3, 0 within 1e-9 s. The core
+// answered 0, but its nearest facet, thick at that conditioning, sits 1.2e96 (1e-7 s) from
+// supporting the points, so verify() had no certificate, and the error bound (1.3e89, Wolfe's
+// alone) did not cover the hull's side. A zero claim is now proved by its witness's plane when
+// that supports the points within t, and the bound of an unseparated outside run adds the
+// nearest facet's offset plus its reach.
+TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
+  const Points points = decoded("corpus/lemmas/regression-zero-claim-witness-plane.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  ASSERT_GT(s, 1e100);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, 0.0);
+  ASSERT_LT(-exact.quality, 1e-9 * s) << "the premise: Q is 0 within the tolerance";
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_EQ(result.quality, 0.0) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+    EXPECT_EQ(verdict.certificate, "witness-plane") << to_string(algorithm);
+    // The bound covers the hull's side: the nearest facet's plane, moved out to support every
+    // point, is that far from the origin.
+    double reach = 0.0;
+    for (Eigen::Index j = 0; j < points.cols(); ++j) {
+      reach = std::max(reach, result.nearest_normal.dot(points.col(j)) - result.nearest_offset);
+    }
+    EXPECT_GT(reach, 1e-8 * s) << to_string(algorithm) << ": the premise, a facet far from supporting";
+    EXPECT_GE(result.error_bound, result.nearest_offset + reach) << to_string(algorithm);
+  }
+}
+
 }  // namespace
 }  // namespace pqh

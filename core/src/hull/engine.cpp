@@ -38,11 +38,16 @@ Engine<D>::Engine(const EngineInput& input)
 // (1e-9) to put a coplanar wrench "beyond" it by more than eps, and its expansion from that point
 // found no horizon to speak of, losing the point.
 template <int D>
+double Engine<D>::thickness(const Plane<D>& plane) const {
+  return plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
+                                : std::numeric_limits<double>::infinity();
+}
+
+template <int D>
 void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
   facet.normal = plane.normal;
   facet.offset = plane.offset;
-  facet.thickness = plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
-                                           : std::numeric_limits<double>::infinity();
+  facet.thickness = thickness(plane);
 }
 
 template <int D>
@@ -139,8 +144,8 @@ EngineOutput Engine<D>::run() {
   output.nearest_error = unscale(nearest_error(nearest));
   if (output.ending == EngineOutput::Ending::inside) output.nearest_reach = unscale(reach(nearest));
   output.skipped = skipped_;
-  if (!skipped_.empty() && output.ending == EngineOutput::Ending::outside) {
-    output.skipped_reach = unscale(std::max(0.0, arena_[nearest].offset + reach(nearest)));
+  if (output.ending == EngineOutput::Ending::outside) {
+    output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + reach(nearest)));
   }
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;

@@ -43,10 +43,11 @@ struct EngineOutput {
   /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
   /// above), so the hyperplane moved out by it supports every point: exact Q <= offset + reach.
   double nearest_reach{0.0};
-  /// outside, when an apex was skipped (Engine::skip_apex): nearest's offset plus the reach of
-  /// all points beyond it, so that the exact Q is at most this (the hull built lacks the skipped
-  /// points, so its sign alone does not exclude force closure); else 0.
-  double skipped_reach{0.0};
+  /// outside: nearest's offset plus the reach of all points beyond it (0 if negative), so that
+  /// the exact Q is at most this. The hull's sign alone does not exclude force closure: it may
+  /// lack set-aside points (Engine::skip_apex), and its thick facets may sit up to their thickness
+  /// inside the true hull.
+  double outside_reach{0.0};
   std::vector<std::int32_t> skipped;  ///< the skipped apexes
   double definition4_distance{0.0};
   Stats stats;
@@ -124,6 +125,8 @@ class Engine final : public PartialHull {
   }
   [[nodiscard]] double unscale(double value) const;
   void set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const;
+  /// A facet's thickness from its plane's conditioning (see set_plane).
+  [[nodiscard]] double thickness(const Plane<D>& plane) const;
   /// Assigns a point to the first facet of `targets` it lies beyond (by more than that facet's
   /// thickness), or drops it.
   template <typename Targets>

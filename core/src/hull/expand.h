@@ -189,10 +189,6 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
-  const auto thickness = [&](const Plane<D>& plane) {
-    return plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
-                                  : std::numeric_limits<double>::infinity();
-  };
   const auto height = [&](const Plane<D>& plane, std::int32_t index) {
     return dot<D>(plane.normal.data(), point(index)) - plane.offset;
   };
@@ -244,7 +240,7 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
 // sub-ridge among four new facets. The point is out of every outside set
 // from then on, so each skip ends one point's part in the run and the loop still terminates. The
 // hull built is that of the other points. Inside, the bound's reach() already counts every input
-// point; outside, run() records nearest's offset plus its reach (EngineOutput::skipped_reach),
+// point; outside, run() records nearest's offset plus its reach (EngineOutput::outside_reach),
 // which the caller adds when the min-norm point cannot separate the origin.
 template <int D>
 void Engine<D>::skip_apex(std::int32_t facet, std::int32_t apex) {
