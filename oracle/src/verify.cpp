@@ -296,24 +296,33 @@ class Checker {
     if (std::all_of(sum.begin(), sum.end(), [](const mpz_class& c) { return sgn(c) == 0; })) {
       return "positive_combination";  // the centroid is the origin: uniform weights
     }
-    // The centroid from the exact sum: the mean in doubles can cancel to 0 while the exact centroid
-    // is not (a cube with one vertex 1 ulp in: corpus/quality_diff/regression-centroid-cancels.bin),
-    // and a zero norm would aim y = -2^k c some 2^1000 too far.
-    Eigen::VectorXd centroid(d_);
+    // The centroid from the exact sum, as c = direction * 2^top with direction normal: the mean in
+    // doubles can cancel to 0 while the exact centroid is not (a cube with one vertex 1 ulp in:
+    // corpus/quality_diff/regression-centroid-cancels.bin), its norm can square to 0 (a
+    // cross-polytope with a vertex nudged by 2e-289: regression-tiny-centroid-norm.bin), and
+    // the centroid itself can be below the least subnormal (a nudge of 4.9e-324 over 6 points:
+    // regression-subnormal-centroid.bin). Each aimed y = -2^k c far outside conv(P).
+    long top = std::numeric_limits<long>::min();
+    std::vector<long> powers(static_cast<std::size_t>(d_), 0);
+    std::vector<double> mantissas(static_cast<std::size_t>(d_), 0.0);
     for (int k = 0; k < d_; ++k) {
-      long power = 0;
-      const double mantissa = mpz_get_d_2exp(&power, sum[static_cast<std::size_t>(k)].get_mpz_t());
-      centroid(k) = std::ldexp(mantissa, static_cast<int>(power + integers_.exponent)) / static_cast<double>(integers_.n);
+      const auto kk = static_cast<std::size_t>(k);
+      mantissas[kk] = mpz_get_d_2exp(&powers[kk], sum[kk].get_mpz_t());
+      if (mantissas[kk] != 0.0) top = std::max(top, powers[kk] + integers_.exponent);
     }
-    // stableNorm(): norm() squares the entries, and a centroid of 1.7e-290 (a cross-polytope with
-    // one vertex nudged by 2e-289, corpus/quality_diff/regression-tiny-centroid-norm.bin) squared to 0,
-    // aiming y some 2^59 too far.
-    const double centroid_norm = std::max(centroid.stableNorm(), std::numeric_limits<double>::denorm_min());
+    Eigen::VectorXd direction(d_);  // c / 2^top
+    for (int k = 0; k < d_; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      direction(k) = std::ldexp(mantissas[kk], static_cast<int>(powers[kk] + integers_.exponent - top)) /
+                static_cast<double>(integers_.n);
+    }
+    const double log2_norm = std::log2(direction.norm()) + static_cast<double>(top);
     double radius = claim_.quality / 2;
     for (int attempt = 0; attempt < options_.interior_attempts; ++attempt, radius /= 16) {
       // y = -e c with e = 2^k and |y| <= radius; y in conv(P) gives 0 = (y + e c) / (1 + e), a
-      // combination with weight at least e / ((1 + e) n) on every point.
-      const double step = std::clamp(std::floor(std::log2(radius / centroid_norm)),
+      // combination with weight at least e / ((1 + e) n) on every point. One power of two less
+      // than log2(radius / |c|) keeps |y| <= radius whatever the rounding of the logarithms.
+      const double step = std::clamp(std::floor(std::log2(radius) - log2_norm) - 1.0,
                                      static_cast<double>(-kMaxStepExponent), static_cast<double>(kMaxStepExponent));
       const int k = static_cast<int>(step);
       const auto n = static_cast<unsigned long>(integers_.n);
@@ -333,7 +342,8 @@ class Checker {
           target += shift;
         }
       }
-      const Points guess = points_.colwise() + std::ldexp(1.0, k) * centroid;
+      const Eigen::VectorXd shift = direction.unaryExpr([&](double u) { return std::ldexp(u, static_cast<int>(k + top)); });
+      const Points guess = points_.colwise() + shift;
       const std::vector<std::int32_t> warm =
           guess.allFinite() ? detail::float_corral(detail::to_unit_scale(guess).points) : std::vector<std::int32_t>{};
       const detail::ExactMinNorm shifted = detail::exact_min_norm(translated, warm, cap);

@@ -295,25 +295,31 @@ TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   }
 }
 
-// Found by quality_diff (60 s, -seed=16001, session 4): the 6-D cross-polytope of radius 0.5 with
-// one vertex nudged by 2e-289. Its centroid, 1.7e-290, squared to 0 in Eigen's norm(), so verify()
-// aimed its interior point -2^k c some 2^59 too far and found no certificate for a right answer.
-// The norm is now stableNorm().
+// Found by quality_diff and lemmas (60 s runs, -seeds 16001, 16011 and 16012, session 4):
+// cross-polytopes of radius 0.5 or 1/32 with one vertex nudged by 2e-289 or by 4.9e-324 (the least
+// subnormal). The centroid, 1.7e-290, squared to 0 in Eigen's norm(); 4.9e-324 over n is below
+// every double, and radius / |c| overflowed. Either way verify() aimed its interior point
+// -2^k c far outside conv(P) and found no certificate for a right answer. |c| and the step are now
+// taken as powers of two from the exact sum.
 TEST(Regression, TinyCentroidStillGivesAnInteriorCertificate) {
-  const Points points = decoded("corpus/quality_diff/regression-tiny-centroid-norm.bin");
-  // The exact centroid is the nudge over n (the +-0.5 cancel exactly); its square underflows.
-  double nudge = std::numeric_limits<double>::infinity();
-  for (const double value : points.reshaped()) nudge = value != 0.0 ? std::min(nudge, std::abs(value)) : nudge;
-  ASSERT_LT(nudge, 1e-280) << "the premise: a tiny nudge";
-  const double centroid = nudge / static_cast<double>(points.cols());
-  ASSERT_EQ(centroid * centroid, 0.0) << "the premise: the centroid's squared norm underflows";
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_GT(exact.quality, 0.0);
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
-    const Result result = quality(points, algorithm);
-    const oracle::Verdict verdict = oracle::verify(points, result);
-    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
-    EXPECT_EQ(verdict.certificate, "facet+positive_combination") << to_string(algorithm);
+  for (const char* file : {"corpus/quality_diff/regression-tiny-centroid-norm.bin",
+                           "corpus/quality_diff/regression-subnormal-centroid.bin",
+                           "corpus/lemmas/regression-subnormal-centroid.bin"}) {
+    const Points points = decoded(file);
+    // The exact centroid is the nudge over n (the +-r cancel exactly); its square underflows.
+    double nudge = std::numeric_limits<double>::infinity();
+    for (const double value : points.reshaped()) nudge = value != 0.0 ? std::min(nudge, std::abs(value)) : nudge;
+    ASSERT_LT(nudge, 1e-280) << file << ": the premise, a tiny nudge";
+    const double centroid = nudge / static_cast<double>(points.cols());
+    ASSERT_EQ(centroid * centroid, 0.0) << file << ": the premise, the centroid's squared norm underflows";
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_GT(exact.quality, 0.0) << file;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      const Result result = quality(points, algorithm);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+      EXPECT_EQ(verdict.certificate, "facet+positive_combination") << file << " " << to_string(algorithm);
+    }
   }
 }
 

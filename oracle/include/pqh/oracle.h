@@ -119,8 +119,8 @@ struct VerifyOptions {
 struct Verdict {
   bool ok{true};
   std::vector<Finding> findings;
-  /// What was proved, e.g. "facet+simplex", "facet+positive_combination", "witness", "flat",
-  /// "slab", "invalid_input", "none".
+  /// What was proved, e.g. "facet+simplex", "facet+positive_combination", "witness",
+  /// "witness-plane", "flat", "slab", "invalid_input", "none".
   std::string certificate;
   /// Exact bounds on the signed quality proved by the certificate, rounded outward
   /// (-inf / +inf when the certificate gives none).
@@ -146,8 +146,9 @@ struct Verdict {
 ///   must lie in that bracket and the bracket be narrower than t. Without a witness, a separating
 ///   nearest_facet (the qhull peer's certificate) gives dist >= its offset, which the claim may not
 ///   undercut.
-/// - zero: "not force closure" is proved by exact rank < d, or by the nearest_facet plane passing
-///   within t of the origin while supporting all points, or (a not_full_dimensional claim on
+/// - zero: "not force closure" is proved by exact rank < d, or by the witness x* (|x*| <= t) when
+///   every point lies within t beyond the plane x*.z = 0 ("witness-plane"), or by the
+///   nearest_facet plane passing within t of the origin while supporting all points, or (a not_full_dimensional claim on
 ///   exactly full-dimensional points, no nearest_facet) by every point lying within t of the
 ///   claim's flat hyperplane nearest_normal . x = nearest_offset ("slab": Q <= its half-width).
 /// @return the verdict; never throws (internal errors become an invalid_claim finding).
