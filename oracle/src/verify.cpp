@@ -17,6 +17,7 @@ namespace {
 
 using detail::IntegerPoints;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
 // The exponent of the interior certificate's step e = 2^k is kept within the double range's span
 // (and beyond): a centroid 2^2200 times smaller than the claimed quality is not a realistic input.
 constexpr int kMaxStepExponent = 2200;
@@ -450,7 +451,7 @@ class Checker {
     const mpz_class& lowest = witness.lowest;
     // In integer units x = X / D: U = |x| >= dist, L = min_j x.q_j / |x| = m / |X| <= dist when m > 0,
     // and U - L = (|X|^2 / D - m) / |X| is Wolfe's optimality gap.
-    const mpq_class upper2 = detail::scale_squared(mpq_class(squared, denominator * denominator), integers_.exponent);
+    mpq_class upper2 = detail::scale_squared(mpq_class(squared, denominator * denominator), integers_.exponent);
     verdict_.lower_bound = -detail::sqrt_directed(upper2, true);
     if (sgn(squared) == 0) {
       if (claimed > tolerance_) {
@@ -465,13 +466,36 @@ class Checker {
     }
     const mpq_class gap_numerator = mpq_class(squared, denominator) - lowest;
     const mpq_class gap2 = detail::scale_squared(gap_numerator * gap_numerator / squared, integers_.exponent);
-    if (!zero_claim && beyond(gap2, tolerance_)) {
-      fail(Failure::witness_not_optimal, "Wolfe's criterion fails: the witness is " +
-                                             number(detail::sqrt_nearest(gap2)) + " from optimal (tolerance " +
-                                             number(verdict_.tolerance) + ")");
-    }
     mpq_class lower2 = 0;
-    if (sgn(lowest) > 0) {
+    bool refined = false;
+    if (!zero_claim && beyond(gap2, tolerance_)) {
+      // A witness with |x*| << s carries a direction error of about d u s / |x*| from its
+      // rounding, so its own plane falls short by that times the points' lever, up to 2 sqrt(d) s
+      // (a 3-D disc 4e-12 from the origin: 2.9e-7, corpus/quality_diff/regression-witness-direction.bin)
+      // although its support is the exact one. A gap that rounding explains is settled by exact
+      // Wolfe from that support, which makes the bracket the exact distance; a larger gap is the
+      // witness's own fault and reported.
+      const double scale = scale_of(points_);
+      const double explained = 16.0 * d_ * std::sqrt(static_cast<double>(d_)) * (kUnitRoundoff * scale) * scale;
+      if (detail::sqrt_nearest(gap2) * detail::sqrt_nearest(upper2) <= explained) {
+        const detail::ExactMinNorm exact = detail::exact_min_norm(
+            integers_, claim_.witness_indices, options_.wolfe_cycle_factor * (integers_.n + d_) + 1000);
+        refined = exact.status == Status::ok && sgn(exact.squared_norm) > 0;
+        if (refined) {
+          upper2 = detail::scale_squared(exact.squared_norm, integers_.exponent);
+          lower2 = upper2;
+          verdict_.certificate = "witness+exact-wolfe";
+          verdict_.lower_bound = -detail::sqrt_directed(upper2, true);
+          verdict_.upper_bound = -detail::sqrt_directed(lower2, false);
+        }
+      }
+      if (!refined) {
+        fail(Failure::witness_not_optimal, "Wolfe's criterion fails: the witness is " +
+                                               number(detail::sqrt_nearest(gap2)) + " from optimal (tolerance " +
+                                               number(verdict_.tolerance) + ")");
+      }
+    }
+    if (!refined && sgn(lowest) > 0) {
       lower2 = detail::scale_squared(mpq_class(lowest * lowest, squared), integers_.exponent);
       verdict_.upper_bound = -detail::sqrt_directed(lower2, false);
     }
@@ -481,7 +505,7 @@ class Checker {
       const mpq_class above = claimed - slack;
       const mpq_class below = claimed + slack;
       const bool too_far = sgn(above) > 0 && above * above > upper2;
-      const bool too_near = sgn(lowest) > 0 && lower2 > below * below;
+      const bool too_near = (refined || sgn(lowest) > 0) && lower2 > below * below;
       if (too_far || too_near) {
         fail(own_bound ? Failure::bound_exceeded : Failure::distance_mismatch,
              "claimed distance " + number(-claim_.quality) + " is outside the witness bracket [" +

@@ -359,5 +359,25 @@ TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
   }
 }
 
+// Found by quality_diff (60 s, -seed=16021, session 4): 20 points of a 3-D disc 5.6e-12 below the
+// origin, the exact Q -4.1e-12. Every algorithm returned the exact support, but the witness x* in
+// doubles, 4e-12 long, carries a direction error of about u s / |x*|, and verify()'s Wolfe test
+// through x* itself fell 2.9e-7 short of optimal. verify() now settles such a witness by exact
+// Wolfe from its support ("witness+exact-wolfe").
+TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
+  const Points points = decoded("corpus/quality_diff/regression-witness-direction.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, 0.0);
+  ASSERT_LT(-exact.quality, 1e-10) << "the premise: a witness far shorter than s";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+    EXPECT_EQ(verdict.certificate, "witness+exact-wolfe") << to_string(algorithm);
+    EXPECT_LE(verdict.lower_bound, exact.quality) << to_string(algorithm);
+    EXPECT_GE(verdict.upper_bound, exact.quality) << to_string(algorithm);
+  }
+}
+
 }  // namespace
 }  // namespace pqh

@@ -120,7 +120,7 @@ struct Verdict {
   bool ok{true};
   std::vector<Finding> findings;
   /// What was proved, e.g. "facet+simplex", "facet+positive_combination", "witness",
-  /// "witness-plane", "flat", "slab", "invalid_input", "none".
+  /// "witness+exact-wolfe", "witness-plane", "flat", "slab", "invalid_input", "none".
   std::string certificate;
   /// Exact bounds on the signed quality proved by the certificate, rounded outward
   /// (-inf / +inf when the certificate gives none).
@@ -143,7 +143,8 @@ struct Verdict {
 ///   0 = (y + e c) / (1 + e) puts weight on every point. Either needs P full-dimensional (exact rank).
 /// - outside (quality < 0): x* = sum w_i p_i / sum w_i is built exactly from the double weights; it
 ///   lies in conv(P), so dist <= |x*|, and min_j x*.p_j / |x*| <= dist (a separating plane). The claim
-///   must lie in that bracket and the bracket be narrower than t. Without a witness, a separating
+///   must lie in that bracket and the bracket be narrower than t; when it is not, exact Wolfe from
+///   the witness's support gives the exact distance ("witness+exact-wolfe"). Without a witness, a separating
 ///   nearest_facet (the qhull peer's certificate) gives dist >= its offset, which the claim may not
 ///   undercut.
 /// - zero: "not force closure" is proved by exact rank < d, or by the witness x* (|x*| <= t) when
