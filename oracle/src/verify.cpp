@@ -534,8 +534,22 @@ class Checker {
     const ClaimPlane plane = claim_plane();
     if (!plane.valid) return;
     verdict_.certificate = "facet";
-    compare_distance(0.0, plane.offset_sign, plane.offset2, "facet offset");
-    if (plane.offset_sign <= 0) verdict_.upper_bound = detail::sqrt_directed(plane.violation2, true);
+    // The plane moved out by its violation supports every point, so Q <= U = offset + violation
+    // (signed). That bounds the claim 0 from above only: comparing the claim with the offset alone
+    // failed a right answer whose thick facet is 0.53 outside the origin and 0.93 from supporting
+    // (corpus/lemmas/regression-zero-claim-facet-bracket.bin).
+    const double offset = plane.offset_sign >= 0 ? detail::sqrt_directed(plane.offset2, true)
+                                                 : -detail::sqrt_directed(plane.offset2, false);
+    const double upper = std::nextafter(offset + detail::sqrt_directed(plane.violation2, true), kInfinity);
+    verdict_.upper_bound = upper;
+    const std::string text = "the nearest facet's plane, moved out to support every point, puts Q <= " + number(upper);
+    if (upper > verdict_.tolerance) {
+      fail(Failure::distance_mismatch, text + ", more than tolerance " + number(verdict_.tolerance) + " above the claimed 0");
+    } else if (upper < -verdict_.tolerance) {
+      fail(Failure::distance_mismatch, text + ", more than tolerance " + number(verdict_.tolerance) + " below the claimed 0");
+    } else if (upper < -claim_.error_bound) {
+      fail(Failure::bound_exceeded, text + ", more than error_bound " + number(claim_.error_bound) + " below the claimed 0");
+    }
   }
 
   // A zero claim proved by its witness alone ("witness-plane"): |x*| <= t gives dist <= t, and when

@@ -379,5 +379,31 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
   }
 }
 
+// Found by the 30-minute campaign of session 4 (lemmas and quality_diff, -seed=1216): point sets
+// mixing a unit-scale cluster with points at 1e13 (and, in the second, at 1e140), the exact Q 0
+// within 1e-9 s. The core answered 0, right, but verify() compared the claim with the nearest
+// facet's offset (-0.53 in the first: a thick facet 0.93 from supporting) and called the 0.53
+// difference a bound the core exceeded. A facet proves only Q <= offset + violation; verify() now
+// checks the claim against that.
+TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
+  for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
+                           "corpus/quality_diff/regression-zero-claim-facet-bracket.bin"}) {
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_LE(std::abs(exact.quality), 1e-9 * points.cwiseAbs().maxCoeff()) << file << ": the premise, Q is 0";
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm);
+      ASSERT_EQ(result.quality, 0.0) << file << " " << to_string(algorithm);
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << file << " " << to_string(algorithm) << "\n" << failures(agreement.findings);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
+      EXPECT_EQ(verdict.certificate, "facet") << file << " " << to_string(algorithm);
+      EXPECT_GE(verdict.upper_bound, exact.quality) << file << " " << to_string(algorithm);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pqh

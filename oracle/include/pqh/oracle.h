@@ -149,7 +149,8 @@ struct Verdict {
 ///   undercut.
 /// - zero: "not force closure" is proved by exact rank < d, or by the witness x* (|x*| <= t) when
 ///   every point lies within t beyond the plane x*.z = 0 ("witness-plane"), or by the
-///   nearest_facet plane passing within t of the origin while supporting all points, or (a not_full_dimensional claim on
+///   nearest_facet plane, moved out by its violation to support every point, passing within t
+///   of the origin (Q <= offset + violation, the claim's upper end), or (a not_full_dimensional claim on
 ///   exactly full-dimensional points, no nearest_facet) by every point lying within t of the
 ///   claim's flat hyperplane nearest_normal . x = nearest_offset ("slab": Q <= its half-width).
 /// @return the verdict; never throws (internal errors become an invalid_claim finding).
