@@ -159,10 +159,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       // Above: every point lies within nearest_reach of the Lemma 2 facet's hyperplane (measured,
       // with eps for the rounding of those heights), so the exact Q is at most offset + reach + eps.
       // Below: the partial hull's facets enclose the ball of radius offset and span input points,
-      // so the exact Q is at least offset less its rounding (nearest_error).
+      // so the exact Q is at least offset less the rounding of the facets' offsets
+      // (nearest_shortfall, which counts every facet's, not only the nearest's).
       result.quality = run.nearest.offset;
       // (Plus one subnormal spacing below 2^-1022, where scaling back rounds the offset.)
-      result.error_bound = run.nearest_reach + coplanar + run.nearest_error;
+      result.error_bound = std::max(run.nearest_reach + coplanar + run.nearest_error, run.nearest_shortfall);
       if (std::abs(run.nearest.offset) < std::numeric_limits<double>::min() ||
           result.error_bound < std::numeric_limits<double>::min()) {
         result.error_bound += std::numeric_limits<double>::denorm_min();

@@ -405,5 +405,24 @@ TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   }
 }
 
+// Found by the 30-minute campaign of session 4 (quality_diff, -seed=1216): 7 points within 0.6 of
+// the origin and one at 1.07e9, the exact Q 0.0164. Every engine algorithm answered 0.0297 (within
+// 1e-9 s) with an error bound of 9e-5: the bound lied. The inside bound counted only the nearest
+// facet's rounding, while the needle facets through the far point carry offsets uncertain by far
+// more. It now counts every facet's (Engine::shortfall).
+TEST(Regression, InsideBoundCountsEveryFacetsRounding) {
+  const Points points = decoded("corpus/quality_diff/regression-needle-facet-shortfall.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_GT(exact.quality, 0.0);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+  }
+}
+
 }  // namespace
 }  // namespace pqh

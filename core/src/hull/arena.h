@@ -18,6 +18,7 @@ struct FacetRecord {
   double offset{0.0};  ///< normal . x = offset on the facet: the paper's o(P(F), 0)
   /// Points within this distance count as coplanar: eps widened by the facet's own normal tilt.
   double thickness{0.0};
+  double min_height{0.0};  ///< the thinnest height of its vertex simplex (Plane::min_height)
   std::array<std::int32_t, D> vertices{};
   /// neighbours[i] shares the ridge opposite vertices[i].
   std::array<std::int32_t, D> neighbours{};

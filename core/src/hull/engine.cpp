@@ -48,6 +48,7 @@ void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
   facet.normal = plane.normal;
   facet.offset = plane.offset;
   facet.thickness = thickness(plane);
+  facet.min_height = plane.min_height;
 }
 
 template <int D>
@@ -142,7 +143,10 @@ EngineOutput Engine<D>::run() {
   output.ending = arena_[nearest].offset > 0.0 ? EngineOutput::Ending::inside : EngineOutput::Ending::outside;
   output.nearest = export_facet(nearest);
   output.nearest_error = unscale(nearest_error(nearest));
-  if (output.ending == EngineOutput::Ending::inside) output.nearest_reach = unscale(reach(nearest));
+  if (output.ending == EngineOutput::Ending::inside) {
+    output.nearest_reach = unscale(reach(nearest));
+    output.nearest_shortfall = unscale(shortfall(nearest));
+  }
   output.skipped = skipped_;
   if (output.ending == EngineOutput::Ending::outside) {
     output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + reach(nearest)));
@@ -375,6 +379,29 @@ double Engine<D>::reach(std::int32_t slot) {
   double highest = 0.0;
   for (std::int32_t index = 0; index < n_; ++index) highest = std::max(highest, distance(facet, index));
   return highest;
+}
+
+// How far the exact Q may fall below nearest's offset. The partial hull's facets enclose the ball
+// of radius min_F offset_F, but each offset carries its own rounding (nearest_error), so the
+// exact facets enclose the ball of radius min_F (offset_F - nearest_error(F)), which a thin facet
+// other than the nearest can undercut: a cluster with one point 1e9 away whose needle facets'
+// offsets are uncertain by far more than the nearest facet's (corpus/quality_diff/
+// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5). The
+// exact error is computed only where the cheap bound eps (1 + lever / min_height) (lever <= 2
+// sqrt(d), the scaled points' diameter) could undercut the best value so far.
+template <int D>
+double Engine<D>::shortfall(std::int32_t nearest) const {
+  const double own = arena_[nearest].offset - nearest_error(nearest);
+  double lowest = own;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    const FacetRecord<D>& facet = arena_[slot];
+    if (!facet.live || slot == nearest) continue;
+    const double bound = facet.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ / facet.min_height)
+                                                : std::numeric_limits<double>::infinity();
+    if (facet.offset - bound >= lowest) continue;
+    lowest = std::min(lowest, facet.offset - nearest_error(slot));
+  }
+  return arena_[nearest].offset - lowest;
 }
 
 // Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in

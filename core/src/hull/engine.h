@@ -43,6 +43,9 @@ struct EngineOutput {
   /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
   /// above), so the hyperplane moved out by it supports every point: exact Q <= offset + reach.
   double nearest_reach{0.0};
+  /// inside: how far the exact Q may lie below nearest's offset, the rounding of every facet's
+  /// offset counted (Engine::shortfall; at least nearest_error).
+  double nearest_shortfall{0.0};
   /// outside: nearest's offset plus the reach of all points beyond it (0 if negative), so that
   /// the exact Q is at most this. The hull's sign alone does not exclude force closure: it may
   /// lack set-aside points (Engine::skip_apex), and its thick facets may sit up to their thickness
@@ -102,6 +105,7 @@ class Engine final : public PartialHull {
   [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
   [[nodiscard]] double nearest_error(std::int32_t slot) const;
   [[nodiscard]] double reach(std::int32_t slot);
+  [[nodiscard]] double shortfall(std::int32_t nearest) const;
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {
