@@ -162,6 +162,39 @@ std::int32_t scan(const Points& q, Corral& corral) {
   return static_cast<std::int32_t>(most_opposed);
 }
 
+// A run that ends short of the target (a stall) may have dropped a weight that matters only to
+// the certificate: 3 points, one at 6e147 and two at 3.8e154 nearly orthogonal to it, whose
+// min-norm point moves the first by a weight of 2.6e-14 (below weight_tolerance) towards the
+// others; the corral stays the first point, whose own direction certifies nothing, and the bound
+// equalled the distance (corpus/lemmas/regression-wolfe-dropped-weight.bin). Any direction gives
+// a valid lower bound, so the direction of the affine minimiser of the corral plus its most
+// opposed point, weights undropped, is tried too, and the narrower certificate kept; when that
+// minimiser lies in conv(P) (no negative weight) it replaces the corral, so the witness is sharp too.
+void sharpen_certificate(const Points& q, Corral& corral) {
+  Corral probe = corral;
+  const std::int32_t opposed = scan(q, probe);
+  if (std::find(probe.indices.begin(), probe.indices.end(), opposed) != probe.indices.end()) return;
+  probe.indices.push_back(opposed);
+  probe.weights.push_back(0.0);
+  std::vector<double> v;
+  if (!affine_minimizer(q, probe, v)) return;
+  probe.weights = v;
+  update_point(q, probe);  // the affine minimiser y, perhaps outside conv(P)
+  if (std::all_of(v.begin(), v.end(), [](double w) { return w >= 0.0; })) {
+    // y is in conv(P): it becomes the result (witness and distance) when its certificate is narrower.
+    scan(q, probe);
+    if (probe.kkt_bound < corral.kkt_bound && probe.squared_norm <= corral.squared_norm) {
+      corral = std::move(probe);
+      return;
+    }
+  }
+  const Eigen::VectorXd direction = separating_direction(q, probe);
+  const double direction_norm = direction.norm();
+  if (!(direction_norm > 0.0) || !direction.allFinite()) return;
+  const double lower = std::max(0.0, (direction.transpose() * q).minCoeff() / direction_norm);
+  corral.kkt_bound = std::min(corral.kkt_bound, std::max(0.0, std::sqrt(corral.squared_norm) - lower));
+}
+
 }  // namespace
 
 MinNormResult min_norm_point(const Points& points, const MinNormOptions& options) {
@@ -239,6 +272,7 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     corral = std::move(candidate);
   }
   if (best && best->kkt_bound < corral.kkt_bound) corral = std::move(*best);
+  if (corral.kkt_bound > target) sharpen_certificate(q, corral);
 
   const double rounding =
       options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * scaled_s;

@@ -424,5 +424,28 @@ TEST(Regression, InsideBoundCountsEveryFacetsRounding) {
   }
 }
 
+// Found by lemmas (60 s, -seed=16032, session 4): 3 points in 3-D, one at 6e147 along z, two (a
+// duplicate) at 3.8e154 along y. Wolfe's minor cycle dropped the 2.6e-14 weight that moves the
+// first point to the min-norm point, the corral's own direction certified nothing, the bound equalled
+// the distance, and every algorithm answered 0 against the exact -6.0e147 (160 times the
+// tolerance). The certificate now also tries the undropped affine minimiser's direction.
+TEST(Regression, DroppedWeightStillGivesACertificate) {
+  const Points points = decoded("corpus/lemmas/regression-wolfe-dropped-weight.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  EXPECT_LT(wolfe.error_bound, 1e-9 * s) << "the bound had equalled the distance";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, -1e-9 * s) << "the premise: clearly outside";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    EXPECT_LT(result.quality, 0.0) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+}
+
 }  // namespace
 }  // namespace pqh
