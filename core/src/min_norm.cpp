@@ -149,12 +149,15 @@ Eigen::VectorXd separating_direction(const Points& q, const Corral& corral) {
 // A major cycle's scan: the point most opposed to the separating direction n, and the distance
 // bound it certifies: every z in conv(P) has |z| >= min_j n.p_j / |n|, and |x| is attained, so
 // the distance lies in [max(0, min_j n.p_j / |n|), |x|]. With n = x this is Wolfe's gap test
-// (min_j x.p_j / |x| = |x| - gap / |x|).
-std::int32_t scan(const Points& q, Corral& corral) {
+// (min_j x.p_j / |x| = |x| - gap / |x|). The bound takes every point; the returned point skips
+// those in `refused` (points whose step left the corral unchanged, see min_norm_point()).
+std::int32_t scan(const Points& q, Corral& corral, const std::vector<std::int32_t>& refused = {}) {
   const Eigen::VectorXd direction = separating_direction(q, corral);
-  const Eigen::RowVectorXd dots = direction.transpose() * q;
+  Eigen::RowVectorXd dots = direction.transpose() * q;
+  const double min_dot = dots.minCoeff();
+  for (const std::int32_t j : refused) dots(j) = std::numeric_limits<double>::infinity();
   Eigen::Index most_opposed = 0;
-  const double min_dot = dots.minCoeff(&most_opposed);
+  dots.minCoeff(&most_opposed);
   const double norm = std::sqrt(corral.squared_norm);
   const double direction_norm = direction.norm();
   const double lower = direction_norm > 0.0 ? std::max(0.0, min_dot / direction_norm) : 0.0;
@@ -183,7 +186,7 @@ void sharpen_certificate(const Points& q, Corral& corral) {
   if (std::all_of(v.begin(), v.end(), [](double w) { return w >= 0.0; })) {
     // y is in conv(P): it becomes the result (witness and distance) when its certificate is narrower.
     scan(q, probe);
-    if (probe.kkt_bound < corral.kkt_bound && probe.squared_norm <= corral.squared_norm) {
+    if (probe.kkt_bound < corral.kkt_bound) {
       corral = std::move(probe);
       return;
     }
@@ -237,10 +240,17 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   // keep |x|^2 are still taken (a step that raises it ends the run), and the run returns the
   // corral with the narrowest certificate seen since the stall began. Any corral's certificate
   // is honest, so the choice only sharpens the bound.
+  //
+  // A step can also leave the corral as it was: a point at s nearly orthogonal to x, tied with
+  // a near one as most opposed, enters with a weight below weight_tolerance and is dropped again
+  // (5 points at 1e-7 s and one at s: the tie went to the far point every time, and the bound
+  // stayed the whole distance; corpus/quality_diff/regression-wolfe-refused-point.bin). Such a
+  // point is refused until the corral changes, so the next step tries the next most opposed.
   std::optional<Corral> best;
+  std::vector<std::int32_t> refused;
   Eigen::Index stalls = 0;
   while (true) {
-    const std::int32_t most_opposed = scan(q, corral);
+    const std::int32_t most_opposed = scan(q, corral, refused);
     result.distance_tests += n;
     if (best && corral.kkt_bound < best->kkt_bound) best = corral;
 #if PQH_MUTANT_wolfe_stops_early  // mutant: Wolfe stops after its first major cycle
@@ -268,6 +278,11 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     } else {
       if (candidate.squared_norm > corral.squared_norm || ++stalls > d + 1) break;
       if (!best) best = corral;
+    }
+    if (candidate.indices != corral.indices) {
+      refused.clear();
+    } else if (stalls > 0) {
+      refused.push_back(most_opposed);
     }
     corral = std::move(candidate);
   }

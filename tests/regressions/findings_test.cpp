@@ -37,6 +37,20 @@ std::string failures(const std::vector<oracle::Finding>& findings) {
   return text;
 }
 
+// Every algorithm agrees with the exact oracle (DESIGN.md's rule) and passes verify().
+void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact) {
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status == Status::ok || result.status == Status::not_full_dimensional, true)
+        << to_string(algorithm) << ": " << result.message;
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+}
+
 // Found by the gate's corpus check: points within 1e-13 of a cube's surface (`rbox 100 D3 t603
 // W1e-13`). The full hull's nearest facet had a vertex 4.5e-10 above it (a thin facet amplifying
 // a coplanar drop), while the error bound, summed from each rule's own loss, said 8.6e-11. The
@@ -445,6 +459,42 @@ TEST(Regression, DroppedWeightStillGivesACertificate) {
     const oracle::Verdict verdict = oracle::verify(points, result);
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
   }
+}
+
+// Found by quality_diff (60 s, session 4; listed as "subnormal scale 4"): 5 points in 5-D, flat
+// (the first coordinate is 0), one at s = 3e-310 along y and four within 1e-7 s of the origin.
+// Wolfe's first corral is the nearest point; the far point and a near one tie as most opposed
+// (both dots are exactly 0), the far one enters with a weight of 9e-15, below weight_tolerance,
+// and is dropped again, d + 1 times: the bound stayed the whole distance and every algorithm
+// answered 0 against the exact -8.8e-8 s. A point whose step leaves the corral as it was is now
+// refused until the corral changes. Scaled up by 2^1000 the same failure happened: it is the fine
+// features, not the subnormals.
+TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
+  const Points points = decoded("corpus/quality_diff/regression-wolfe-refused-point.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  EXPECT_LT(wolfe.error_bound, 1e-9 * s) << "the bound had equalled the distance";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, -1e-9 * s) << "the premise: clearly outside";
+  expect_exact_and_certified(points, exact);
+}
+
+// Found by lemmas (60 s, -seed=16042, session 4): 8 points in 3-D, flat, point-symmetric with
+// collinear triples. Wolfe stopped on an edge {0, 6} whose affine minimiser sits 4e-8 along the
+// face from the min-norm point of the triangle {0, 5, 6}; the distance was exact (second order)
+// and the core's certificate 5e-14 wide, but verify()'s Wolfe test through x* found a gap of
+// 3.6e-8 against 1.9e-8 (first order). The triangle's minimiser had been rejected for a |x|^2
+// one ulp larger; it is now taken whenever its certificate is narrower, as any point of conv(P)
+// gives a valid bracket.
+TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
+  const Points points = decoded("corpus/lemmas/regression-witness-off-along-face.bin");
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  EXPECT_EQ(wolfe.indices.size(), 3U) << "the witness had stayed on the edge {0, 6}";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_exact_and_certified(points, exact);
 }
 
 }  // namespace
