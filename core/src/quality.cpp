@@ -164,11 +164,26 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.quality = run.nearest.offset;
       // (Plus one subnormal spacing below 2^-1022, where scaling back rounds the offset.)
       result.error_bound = std::max(run.nearest_reach + coplanar + run.nearest_error, run.nearest_shortfall);
+      // A facet that did not support the points, refitted (hull/refit.h): its own bracket.
+      if (run.nearest.vertices.size() > static_cast<std::size_t>(d)) result.error_bound = run.refit_bound;
       if (std::abs(run.nearest.offset) < std::numeric_limits<double>::min() ||
           result.error_bound < std::numeric_limits<double>::min()) {
         result.error_bound += std::numeric_limits<double>::denorm_min();
       }
       result.definition4_distance = run.nearest.offset;
+      // A bound this wide (features below degenerate_height, where facets are absorbed) leaves
+      // the sign open, while Wolfe's min-norm point may still certify that the origin is
+      // outside: 6 points within 1e-7 s and one at s ended inside at 1.8e-7 s with a bound of
+      // 3e-4 s, against the exact -2e-7 s (corpus/lemmas/regression-wide-inside-bound.bin).
+      if (result.quality <= result.error_bound) {
+        const MinNormResult nearest = have_min_norm ? decided : min_norm_point(points);
+        if (!have_min_norm) result.stats.distance_tests += nearest.distance_tests;
+        if (nearest.status == Status::ok && nearest.distance > nearest.error_bound) {
+          result.quality = -nearest.distance;
+          result.error_bound = nearest.error_bound;
+          take_witness(nearest, result);
+        }
+      }
       break;
     case Ending::outside: {
       // The true outside distance is the min-norm point's (DESIGN.md), not a facet offset.

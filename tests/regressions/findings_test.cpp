@@ -363,12 +363,14 @@ TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
     EXPECT_EQ(verdict.certificate, "witness-plane") << to_string(algorithm);
     // The bound covers the hull's side: the nearest facet's plane, moved out to support every
-    // point, is that far from the origin.
+    // point, is that far from the origin. Since session 5 that facet is refitted (hull/refit.h):
+    // a merged facet whose plane supports the points within t, where the thick one was 1e-7 s off.
     double reach = 0.0;
     for (Eigen::Index j = 0; j < points.cols(); ++j) {
       reach = std::max(reach, result.nearest_normal.dot(points.col(j)) - result.nearest_offset);
     }
-    EXPECT_GT(reach, 1e-8 * s) << to_string(algorithm) << ": the premise, a facet far from supporting";
+    EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << to_string(algorithm);
+    EXPECT_LT(reach, 1e-9 * s) << to_string(algorithm);
     EXPECT_GE(result.error_bound, result.nearest_offset + reach) << to_string(algorithm);
   }
 }
@@ -480,6 +482,22 @@ TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
   expect_exact_and_certified(points, exact);
 }
 
+// Found by lemmas (campaign, session 4; listed as "subnormal scale 3"): 6 points within 1e-7 s of
+// each other and one at s = 2.3e-305. The hull engine cannot resolve features below
+// degenerate_height (1e-7 s), so it ended inside at 1.8e-7 s with an honest bound of 3e-4 s and
+// answered 0, while the origin is 2e-7 s outside. When an inside bound leaves the sign open, Wolfe's
+// min-norm point now settles it whenever its own bracket excludes 0.
+TEST(Regression, WideInsideBoundIsSettledByTheMinNormPoint) {
+  const Points points = decoded("corpus/lemmas/regression-wide-inside-bound.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, -1e-9 * s) << "the premise: clearly outside";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    EXPECT_LT(quality(points, algorithm).quality, 0.0) << to_string(algorithm);
+  }
+  expect_exact_and_certified(points, exact);
+}
+
 // Found by lemmas (60 s, -seed=16042, session 4): 8 points in 3-D, flat, point-symmetric with
 // collinear triples. Wolfe stopped on an edge {0, 6} whose affine minimiser sits 4e-8 along the
 // face from the min-norm point of the triangle {0, 5, 6}; the distance was exact (second order)
@@ -495,6 +513,51 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
   const oracle::ExactResult exact = oracle::exact_quality(points);
   ASSERT_EQ(exact.status, Status::ok);
   expect_exact_and_certified(points, exact);
+}
+
+// Found by lemmas (60 s, -seed=16022, session 4, and the campaign): 4-D cubes +-0.5 with a
+// duplicate vertex and nudged ones (3.6e-12, 7.5e-9). A facet built over four nearly coplanar
+// points of a face was thick (0.077) and tilted, a point 1.3e-8 beyond it, and its offset
+// 0.4999999869 was every algorithm's answer against the exact 0.5: 26 times the 1e-9 s contract,
+// though within the honest bound. The Lemma 2 facet, when a point lies beyond it, is now refitted
+// through its coplanar cloud (hull/refit.h) and reported as a merged facet.
+TEST(Regression, ThickNearestFacetIsRefitted) {
+  for (const char* file : {"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin",
+                           "corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin"}) {
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_EQ(exact.quality, 0.5) << file;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm);
+      EXPECT_NEAR(result.quality, 0.5, 1e-9) << file << " " << to_string(algorithm);
+      EXPECT_GT(result.nearest_facet.size(), 4U) << file << " " << to_string(algorithm) << ": a merged facet";
+    }
+    expect_exact_and_certified(points, exact);
+  }
+}
+
+// The refit in the other cases it was found to fix, each a point 1e-8 to 1e-7 s beyond the
+// facet the run ended on:
+// - quality_diff (campaign, session 4): 11 points in 3-D at s = 3e197, four of them equal; the
+//   origin 5.6e-8 s inside. The run's facet {8, 0, 6} had lost point 7 within its thickness; the
+//   true facet {6, 7, 8} is among the refit's candidates (verify() had found the point 1.5e-8 s
+//   beyond the claimed facet).
+// - lemmas (campaign, session 4), s = 4.4e-308: the origin is input point 0, so Q = 0 exactly,
+//   and the outside run's facet was 2.9e-8 s from supporting: no certificate for the 0.
+// - lemmas (campaign, session 4), s = 32: the exact Q is 3.6e-15, the run's facet 1e-8 s from
+//   supporting, so the 0 had no certificate either.
+TEST(Regression, RefittedFacetCertifiesTheAnswer) {
+  for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
+                           "corpus/lemmas/regression-refit-origin-on-the-hull.bin",
+                           "corpus/lemmas/regression-refit-zero-claim.bin"}) {
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
+    expect_exact_and_certified(points, exact);
+    const Result result = quality(points, Algorithm::quickhull);
+    EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << file << ": a merged facet";
+  }
 }
 
 }  // namespace

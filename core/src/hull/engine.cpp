@@ -8,6 +8,7 @@
 
 #include "expand.h"
 #include "initial_simplex.h"
+#include "refit.h"
 
 namespace pqh::hull {
 namespace {
@@ -144,12 +145,20 @@ EngineOutput Engine<D>::run() {
   output.nearest = export_facet(nearest);
   output.nearest_error = unscale(nearest_error(nearest));
   if (output.ending == EngineOutput::Ending::inside) {
-    output.nearest_reach = unscale(reach(nearest));
-    output.nearest_shortfall = unscale(shortfall(nearest));
+    const double nearest_reach = reach(nearest);
+    const double nearest_shortfall = shortfall(nearest);
+    output.nearest_reach = unscale(nearest_reach);
+    output.nearest_shortfall = unscale(nearest_shortfall);
+    refit_nearest(nearest, nearest_reach, output);
   }
   output.skipped = skipped_;
   if (output.ending == EngineOutput::Ending::outside) {
-    output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + reach(nearest)));
+    const double nearest_reach = reach(nearest);
+    output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + nearest_reach));
+    // A refitted plane that supports the points more tightly bounds Q from above more tightly.
+    if (refit_nearest(nearest, nearest_reach, output)) {
+      output.outside_reach = std::max(0.0, output.nearest.offset + unscale(eps_));
+    }
   }
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;
@@ -392,16 +401,7 @@ double Engine<D>::reach(std::int32_t slot) {
 template <int D>
 double Engine<D>::shortfall(std::int32_t nearest) const {
   const double own = arena_[nearest].offset - nearest_error(nearest);
-  double lowest = own;
-  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
-    const FacetRecord<D>& facet = arena_[slot];
-    if (!facet.live || slot == nearest) continue;
-    const double bound = facet.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ / facet.min_height)
-                                                : std::numeric_limits<double>::infinity();
-    if (facet.offset - bound >= lowest) continue;
-    lowest = std::min(lowest, facet.offset - nearest_error(slot));
-  }
-  return arena_[nearest].offset - lowest;
+  return arena_[nearest].offset - lowest_offset(nearest, own);
 }
 
 // Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in

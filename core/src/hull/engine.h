@@ -51,6 +51,9 @@ struct EngineOutput {
   /// lack set-aside points (Engine::skip_apex), and its thick facets may sit up to their thickness
   /// inside the true hull.
   double outside_reach{0.0};
+  /// inside, when refit_nearest() replaced `nearest` by a merged facet (more than d vertices,
+  /// the refitted hyperplane): the bound on |nearest.offset - exact Q|; 0 otherwise.
+  double refit_bound{0.0};
   std::vector<std::int32_t> skipped;  ///< the skipped apexes
   double definition4_distance{0.0};
   Stats stats;
@@ -106,6 +109,11 @@ class Engine final : public PartialHull {
   [[nodiscard]] double nearest_error(std::int32_t slot) const;
   [[nodiscard]] double reach(std::int32_t slot);
   [[nodiscard]] double shortfall(std::int32_t nearest) const;
+  /// min(start, min over live facets but `skip` of offset - nearest_error), each facet's error
+  /// computed only where its cheap bound could go below the minimum so far.
+  [[nodiscard]] double lowest_offset(std::int32_t skip, double start) const;
+  // refit.h
+  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output);
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {

@@ -1,0 +1,147 @@
+#pragma once
+// The refit of a Lemma 2 facet that does not support the points: Engine::refit_nearest. Part of
+// Engine<D>; included by engine.cpp only.
+//
+// A facet built over nearly coplanar points (a degenerate new facet whose beyond-facet was not
+// absorbed, see build_horizon) has a badly tilted hyperplane: on a 4-D cube with a duplicate and
+// two nudged vertices, one over four points of the face y = -0.5 had a thickness of 0.077 and an
+// offset of 0.4999999869 against the exact Q of 0.5, a point lying 1.3e-8 beyond it
+// (corpus/lemmas/regression-cube-degenerate-nearest-facet.bin). Its answer was within its honest
+// bound but 26 times beyond the 1e-9 s contract. qhull merges such facets into their coplanar
+// neighbours; here the nearest one alone is refitted, after the run, as a merged facet:
+// - the cloud: every point within the facet's width (thickness, reach, offset rounding) of it;
+// - the normal n': the cloud's least-spread direction (its centred scatter's last eigenvector);
+// - above: every z in conv(P) has n'.z <= U = max_j n'.p_j, so the ball of radius Q, inside
+//   conv(P), gives Q <= U (plus the rounding of those dot products, eps);
+// - below: the partial hull's boundary holds no point nearer the origin than
+//   min_F dist(0, F), and for the refitted facet dist(0, F) >= min over its vertices of n'.v
+//   (|z| >= n'.z, and a linear function is least at a vertex); the other facets keep
+//   offset - nearest_error.
+// The refit is kept when n' supports the points more tightly than the facet's own plane can;
+// both brackets are honest, and the refit's lower end is never below the facet's.
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine.h"
+
+namespace pqh::hull {
+
+// Dot products the refit may spend on hyperplanes through d cloud points (a few ms).
+constexpr double kRefitBudget = 1 << 22;
+
+template <int D>
+double Engine<D>::lowest_offset(std::int32_t skip, double start) const {
+  double lowest = start;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    const FacetRecord<D>& facet = arena_[slot];
+    if (!facet.live || slot == skip) continue;
+    const double bound = facet.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ / facet.min_height)
+                                                : std::numeric_limits<double>::infinity();
+    if (facet.offset - bound >= lowest) continue;
+    lowest = std::min(lowest, facet.offset - nearest_error(slot));
+  }
+  return lowest;
+}
+
+template <int D>
+bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output) {
+  using Column = Eigen::Matrix<double, D, 1>;
+  const auto at = [this](std::int32_t index) { return Eigen::Map<const Column>(point(index)); };
+  const FacetRecord<D>& facet = arena_[nearest];
+  if (!(nearest_reach > eps_)) return false;  // the facet supports the points within rounding
+  // Algorithm 1 as printed (verify_lemma2 false) may stop on a facet with points far beyond it;
+  // that study mode keeps its literal answer.
+  if (!input_.options.verify_lemma2) return false;
+  const double width = std::max({facet.thickness, nearest_reach, nearest_error(nearest)});
+  std::vector<std::int32_t> cloud;
+  for (std::int32_t index = 0; index < n_; ++index) {
+    if (distance(facet, index) >= -width) cloud.push_back(index);
+  }
+  if (cloud.size() <= static_cast<std::size_t>(D)) return false;
+
+  // Candidate normals: the cloud's least-spread direction, and the hyperplane through every d of
+  // its points while that costs at most kRefitBudget dot products. Each gives Q <= U_n.
+  std::vector<Column> candidates;
+  {
+    Column centroid = Column::Zero();
+    for (const std::int32_t index : cloud) centroid += at(index);
+    centroid /= static_cast<double>(cloud.size());
+    Eigen::Matrix<double, D, D> scatter = Eigen::Matrix<double, D, D>::Zero();
+    for (const std::int32_t index : cloud) scatter.noalias() += (at(index) - centroid) * (at(index) - centroid).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> solver(scatter);
+    if (solver.info() == Eigen::Success) {
+      Column normal = solver.eigenvectors().col(0);
+      if (normal.dot(Eigen::Map<const Column>(facet.normal.data())) < 0.0) normal = -normal;
+      candidates.push_back(normal);
+    }
+  }
+  double subsets = 1.0;
+  for (int i = 0; i < D; ++i) subsets = subsets * static_cast<double>(cloud.size() - static_cast<std::size_t>(i)) / (i + 1);
+  if (subsets * static_cast<double>(n_) <= kRefitBudget) {
+    std::array<std::size_t, D> pick{};
+    for (int i = 0; i < D; ++i) pick[static_cast<std::size_t>(i)] = static_cast<std::size_t>(i);
+    for (;;) {
+      std::array<const double*, D> corners{};
+      for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = point(cloud[pick[static_cast<std::size_t>(i)]]);
+      const Plane<D> plane = plane_through<D>(corners, interior_.data());
+      if (plane.min_height > 0.0) candidates.push_back(Eigen::Map<const Column>(plane.normal.data()));
+      int i = D - 1;
+      while (i >= 0 && pick[static_cast<std::size_t>(i)] == cloud.size() - D + static_cast<std::size_t>(i)) --i;
+      if (i < 0) break;
+      ++pick[static_cast<std::size_t>(i)];
+      for (int j = i + 1; j < D; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
+    }
+  }
+
+  // The best upper bound U over the candidates (a scan stops once it passes the best so far), and
+  // the best lower bound on the facet's distance over all of them.
+  double upper = std::numeric_limits<double>::infinity();
+  Column best = Column::Zero();
+  double vertex_low = -std::numeric_limits<double>::infinity();
+  for (Column normal : candidates) {
+    const double length = normal.norm();
+    if (!(length > 0.0) || !normal.allFinite()) continue;
+    normal /= length;
+    double low = std::numeric_limits<double>::infinity();
+    for (const std::int32_t v : facet.vertices) low = std::min(low, normal.dot(at(v)));
+    vertex_low = std::max(vertex_low, low);
+    double highest = -std::numeric_limits<double>::infinity();
+    for (std::int32_t index = 0; index < n_ && highest < upper; ++index) {
+      ++stats_.distance_tests;
+      highest = std::max(highest, normal.dot(at(index)));
+    }
+    if (highest < upper) upper = highest, best = normal;
+  }
+  const double own = std::max(facet.offset - nearest_error(nearest), vertex_low - eps_);
+  const double lower = lowest_offset(nearest, own);
+  const double refit_bound = std::max(upper - lower, 0.0) + 2.0 * eps_;
+  // Kept when n' supports the points more tightly than the facet's own plane moved out by its
+  // reach (offset + reach, the old upper end): the lower end can only have risen.
+  // An inside ending needs U > 0 (else n' itself says the origin is not inside, and the
+  // facet's own answer, which quality() checks against Wolfe, stands).
+  const bool inside = facet.offset > 0.0;
+  if ((inside && !(upper > 0.0)) || !std::isfinite(upper) || !(upper + eps_ < facet.offset + nearest_reach)) return false;
+
+  // The merged facet: the Lemma 2 facet's d vertices first, then the cloud points on n'.
+  Facet merged;
+  merged.vertices.assign(facet.vertices.begin(), facet.vertices.end());
+  for (const std::int32_t index : cloud) {
+    if (best.dot(at(index)) >= upper - eps_ &&
+        std::find(merged.vertices.begin(), merged.vertices.end(), index) == merged.vertices.end()) {
+      merged.vertices.push_back(index);
+    }
+  }
+  if (merged.vertices.size() == static_cast<std::size_t>(D)) return false;  // n' through F's vertices alone
+  merged.normal = Eigen::VectorXd(best);
+  merged.offset = unscale(upper);
+  output.nearest = std::move(merged);
+  output.refit_bound = unscale(refit_bound);
+  return true;
+}
+
+}  // namespace pqh::hull
+
