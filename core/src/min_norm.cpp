@@ -248,6 +248,7 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   // point is refused until the corral changes, so the next step tries the next most opposed.
   std::optional<Corral> best;
   std::vector<std::int32_t> refused;
+  const double rounding_slack = 8.0 * static_cast<double>(d) * kUnitRoundoff * scaled_s;
   Eigen::Index stalls = 0;
   while (true) {
     const std::int32_t most_opposed = scan(q, corral, refused);
@@ -273,10 +274,15 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     candidate.indices.push_back(most_opposed);
     candidate.weights.push_back(0.0);
     if (!minor_cycles(q, options, candidate)) break;
+    // |x|^2 carries the rounding of x = P_S w, about sqrt(d) u s |x| per coordinate sum, so a
+    // rise within that is a stall too: 8 points in 3-D (point-symmetric, collinear triples) rose
+    // by one ulp on the step that would have sharpened a 1.8e-9 certificate
+    // (corpus/lemmas/regression-wolfe-rounding-rise.bin).
+    const double slack = rounding_slack * std::sqrt(corral.squared_norm);
     if (candidate.squared_norm < corral.squared_norm) {
       stalls = 0;
     } else {
-      if (candidate.squared_norm > corral.squared_norm || ++stalls > d + 1) break;
+      if (candidate.squared_norm > corral.squared_norm + slack || ++stalls > d + 1) break;
       if (!best) best = corral;
     }
     if (candidate.indices != corral.indices) {

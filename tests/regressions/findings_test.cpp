@@ -560,5 +560,21 @@ TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   }
 }
 
+// Found by lemmas (60 s, -seed=17001, session 5): 8 points in 3-D, point-symmetric with collinear
+// triples (like regression-witness-off-along-face.bin). Wolfe's third step raised |x|^2 by one
+// ulp and ended the run with a certified width of 1.8e-9 (verify()'s Wolfe test: 1.2e-9); the
+// face it would have reached is 3.7e-10 nearer. A rise within the rounding of |x|^2 now counts
+// as a stall.
+TEST(Regression, WolfeTakesAStepThatRisesWithinRounding) {
+  const Points points = decoded("corpus/lemmas/regression-wolfe-rounding-rise.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  EXPECT_LT(wolfe.error_bound, 1e-12 * s) << "the run had stopped at 1.8e-9";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_exact_and_certified(points, exact);
+}
+
 }  // namespace
 }  // namespace pqh
