@@ -547,10 +547,14 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
 //   and the outside run's facet was 2.9e-8 s from supporting: no certificate for the 0.
 // - lemmas (campaign, session 4), s = 32: the exact Q is 3.6e-15, the run's facet 1e-8 s from
 //   supporting, so the 0 had no certificate either.
+// - lemmas (60 s, -seed=17011, session 5), 6-D, s = 1.2e103, two points near the origin: the
+//   refitted plane (U = 0 within 1e-106 s) touched the points at the run's own vertices only, and
+//   the refit was dropped for want of another point on it; a merged facet now lists its cloud.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
                            "corpus/lemmas/regression-refit-origin-on-the-hull.bin",
-                           "corpus/lemmas/regression-refit-zero-claim.bin"}) {
+                           "corpus/lemmas/regression-refit-zero-claim.bin",
+                           "corpus/lemmas/regression-refit-touches-its-own-vertices.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;

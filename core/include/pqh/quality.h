@@ -101,7 +101,7 @@ struct Result {
   double error_bound{0.0};        ///< the core's own bound on |quality - exact quality|
   /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2). A merged
   /// facet has more than d: a final facet that a point lay beyond, refitted (core/src/hull/refit.h),
-  /// lists the run's d vertices first, then the points on the refitted hyperplane, which is
+  /// lists the run's d vertices first, then the other points it was refitted to; its hyperplane is
   /// nearest_normal . x = nearest_offset (outside too, where it bounds Q from above).
   std::vector<std::int32_t> nearest_facet;
   /// That facet's unit outward normal; for not_full_dimensional, the unit normal of the hyperplane

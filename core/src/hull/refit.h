@@ -126,16 +126,14 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
   const bool inside = facet.offset > 0.0;
   if ((inside && !(upper > 0.0)) || !std::isfinite(upper) || !(upper + eps_ < facet.offset + nearest_reach)) return false;
 
-  // The merged facet: the Lemma 2 facet's d vertices first, then the cloud points on n'.
+  // The merged facet: the run's d vertices first, then the rest of the cloud n' was fitted to.
   Facet merged;
   merged.vertices.assign(facet.vertices.begin(), facet.vertices.end());
   for (const std::int32_t index : cloud) {
-    if (best.dot(at(index)) >= upper - eps_ &&
-        std::find(merged.vertices.begin(), merged.vertices.end(), index) == merged.vertices.end()) {
+    if (std::find(merged.vertices.begin(), merged.vertices.end(), index) == merged.vertices.end()) {
       merged.vertices.push_back(index);
     }
   }
-  if (merged.vertices.size() == static_cast<std::size_t>(D)) return false;  // n' through F's vertices alone
   merged.normal = Eigen::VectorXd(best);
   merged.offset = unscale(upper);
   output.nearest = std::move(merged);
