@@ -170,32 +170,47 @@ std::int32_t scan(const Points& q, Corral& corral, const std::vector<std::int32_
 // min-norm point moves the first by a weight of 2.6e-14 (below weight_tolerance) towards the
 // others; the corral stays the first point, whose own direction certifies nothing, and the bound
 // equalled the distance (corpus/lemmas/regression-wolfe-dropped-weight.bin). Any direction gives
-// a valid lower bound, so the direction of the affine minimiser of the corral plus its most
-// opposed point, weights undropped, is tried too, and the narrower certificate kept; when that
+// a valid lower bound, so the direction of the affine minimiser of the corral plus one of its most
+// opposed points, weights undropped, is tried too, and the narrower certificate kept; when that
 // minimiser lies in conv(P) (no negative weight) it replaces the corral, so the witness is sharp too.
 void sharpen_certificate(const Points& q, Corral& corral) {
-  Corral probe = corral;
-  const std::int32_t opposed = scan(q, probe);
-  if (std::find(probe.indices.begin(), probe.indices.end(), opposed) != probe.indices.end()) return;
-  probe.indices.push_back(opposed);
-  probe.weights.push_back(0.0);
-  std::vector<double> v;
-  if (!affine_minimizer(q, probe, v)) return;
-  probe.weights = v;
-  update_point(q, probe);  // the affine minimiser y, perhaps outside conv(P)
-  if (std::all_of(v.begin(), v.end(), [](double w) { return w >= 0.0; })) {
-    // y is in conv(P): it becomes the result (witness and distance) when its certificate is narrower.
-    scan(q, probe);
-    if (probe.kkt_bound < corral.kkt_bound) {
-      corral = std::move(probe);
-      return;
+  // The d + 1 most opposed points are each tried, not only the first: on 8 points in 3-D whose
+  // min-norm point gives a third point a weight of 9e-13, the most opposed to the edge's direction
+  // was another point, and its face certified 2.4e-7 against the exact face's 1e-15
+  // (corpus/lemmas/regression-wolfe-tiny-weight.bin).
+  const Eigen::RowVectorXd dots = separating_direction(q, corral).transpose() * q;
+  std::vector<std::int32_t> order;
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    if (std::find(corral.indices.begin(), corral.indices.end(), j) == corral.indices.end()) {
+      order.push_back(static_cast<std::int32_t>(j));
     }
   }
-  const Eigen::VectorXd direction = separating_direction(q, probe);
-  const double direction_norm = direction.norm();
-  if (!(direction_norm > 0.0) || !direction.allFinite()) return;
-  const double lower = std::max(0.0, (direction.transpose() * q).minCoeff() / direction_norm);
-  corral.kkt_bound = std::min(corral.kkt_bound, std::max(0.0, std::sqrt(corral.squared_norm) - lower));
+  const std::size_t tries = std::min<std::size_t>(order.size(), static_cast<std::size_t>(q.rows()) + 1);
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tries), order.end(),
+                    [&dots](std::int32_t a, std::int32_t b) { return dots(a) < dots(b); });
+  const Corral original = corral;
+  for (std::size_t t = 0; t < tries; ++t) {
+    Corral probe = original;
+    probe.indices.push_back(order[t]);
+    probe.weights.push_back(0.0);
+    std::vector<double> v;
+    if (!affine_minimizer(q, probe, v)) continue;
+    probe.weights = v;
+    update_point(q, probe);  // the affine minimiser y, perhaps outside conv(P)
+    if (std::all_of(v.begin(), v.end(), [](double w) { return w >= 0.0; })) {
+      // y is in conv(P): it becomes the result (witness and distance) when its certificate is narrower.
+      scan(q, probe);
+      if (probe.kkt_bound < corral.kkt_bound) {
+        corral = std::move(probe);
+        continue;
+      }
+    }
+    const Eigen::VectorXd direction = separating_direction(q, probe);
+    const double direction_norm = direction.norm();
+    if (!(direction_norm > 0.0) || !direction.allFinite()) continue;
+    const double lower = std::max(0.0, (direction.transpose() * q).minCoeff() / direction_norm);
+    corral.kkt_bound = std::min(corral.kkt_bound, std::max(0.0, std::sqrt(corral.squared_norm) - lower));
+  }
 }
 
 }  // namespace

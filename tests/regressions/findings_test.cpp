@@ -580,5 +580,21 @@ TEST(Regression, WolfeTakesAStepThatRisesWithinRounding) {
   expect_exact_and_certified(points, exact);
 }
 
+// Found by lemmas (60 s, -seed=17021, session 5): 8 points in 3-D at s = 4, the min-norm point
+// (1.9e-6 from the origin) on the triangle {0, 1, 2} with a weight of 9.1e-13 on point 1. Wolfe
+// stopped on the edge {0, 2} (the step to 1 was dropped below weight_tolerance), and the
+// certificate's one probe took point 4, the most opposed to the edge, whose face certified only
+// 2.4e-7 (verify(): 4e-9). The d + 1 most opposed points are now each probed.
+TEST(Regression, WolfeProbesSeveralOpposedPoints) {
+  const Points points = decoded("corpus/lemmas/regression-wolfe-tiny-weight.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  EXPECT_LT(wolfe.error_bound, 1e-12 * s) << "the certificate had been 2.4e-7 wide";
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_exact_and_certified(points, exact);
+}
+
 }  // namespace
 }  // namespace pqh
