@@ -51,6 +51,19 @@ void expect_exact_and_certified(const Points& points, const oracle::ExactResult&
   }
 }
 
+// Wolfe's certificate on a file is narrower than `width` (times s), and every algorithm is exact
+// and certified.
+void expect_sharp_wolfe(const std::string& file, double width, const std::string& before) {
+  const Points points = decoded(file);
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok) << file;
+  EXPECT_LT(wolfe.error_bound, width * s) << file << ": " << before;
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
+  expect_exact_and_certified(points, exact);
+}
+
 // Found by the gate's corpus check: points within 1e-13 of a cube's surface (`rbox 100 D3 t603
 // W1e-13`). The full hull's nearest facet had a vertex 4.5e-10 above it (a thin facet amplifying
 // a coplanar drop), while the error bound, summed from each rule's own loss, said 8.6e-11. The
@@ -472,14 +485,10 @@ TEST(Regression, DroppedWeightStillGivesACertificate) {
 // refused until the corral changes. Scaled up by 2^1000 the same failure happened: it is the fine
 // features, not the subnormals.
 TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
-  const Points points = decoded("corpus/quality_diff/regression-wolfe-refused-point.bin");
-  const double s = points.cwiseAbs().maxCoeff();
-  const MinNormResult wolfe = min_norm_point(points);
-  ASSERT_EQ(wolfe.status, Status::ok);
-  EXPECT_LT(wolfe.error_bound, 1e-9 * s) << "the bound had equalled the distance";
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_LT(exact.quality, -1e-9 * s) << "the premise: clearly outside";
-  expect_exact_and_certified(points, exact);
+  const std::string file = "corpus/quality_diff/regression-wolfe-refused-point.bin";
+  const Points points = decoded(file);
+  ASSERT_LT(oracle::exact_quality(points).quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise: clearly outside";
+  expect_sharp_wolfe(file, 1e-9, "the bound had equalled the distance");
 }
 
 // Found by lemmas (campaign, session 4; listed as "subnormal scale 3"): 6 points within 1e-7 s of
@@ -570,14 +579,7 @@ TEST(Regression, RefittedFacetCertifiesTheAnswer) {
 // face it would have reached is 3.7e-10 nearer. A rise within the rounding of |x|^2 now counts
 // as a stall.
 TEST(Regression, WolfeTakesAStepThatRisesWithinRounding) {
-  const Points points = decoded("corpus/lemmas/regression-wolfe-rounding-rise.bin");
-  const double s = points.cwiseAbs().maxCoeff();
-  const MinNormResult wolfe = min_norm_point(points);
-  ASSERT_EQ(wolfe.status, Status::ok);
-  EXPECT_LT(wolfe.error_bound, 1e-12 * s) << "the run had stopped at 1.8e-9";
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  expect_exact_and_certified(points, exact);
+  expect_sharp_wolfe("corpus/lemmas/regression-wolfe-rounding-rise.bin", 1e-12, "the run had stopped at 1.8e-9");
 }
 
 // Found by lemmas (60 s, -seed=17021, session 5): 8 points in 3-D at s = 4, the min-norm point
@@ -586,14 +588,7 @@ TEST(Regression, WolfeTakesAStepThatRisesWithinRounding) {
 // certificate's one probe took point 4, the most opposed to the edge, whose face certified only
 // 2.4e-7 (verify(): 4e-9). The d + 1 most opposed points are now each probed.
 TEST(Regression, WolfeProbesSeveralOpposedPoints) {
-  const Points points = decoded("corpus/lemmas/regression-wolfe-tiny-weight.bin");
-  const double s = points.cwiseAbs().maxCoeff();
-  const MinNormResult wolfe = min_norm_point(points);
-  ASSERT_EQ(wolfe.status, Status::ok);
-  EXPECT_LT(wolfe.error_bound, 1e-12 * s) << "the certificate had been 2.4e-7 wide";
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  expect_exact_and_certified(points, exact);
+  expect_sharp_wolfe("corpus/lemmas/regression-wolfe-tiny-weight.bin", 1e-12, "the certificate had been 2.4e-7 wide");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
-// The refit of a Lemma 2 facet that does not support the points: Engine::refit_nearest. Part of
-// Engine<D>; included by engine.cpp only.
+// The refit of a run's final facet that does not support the points (inside: the Lemma 2 facet;
+// outside: the most negative one): Engine::refit_nearest. Part of Engine<D>; included by
+// engine.cpp only.
 //
 // A facet built over nearly coplanar points (a degenerate new facet whose beyond-facet was not
 // absorbed, see build_horizon) has a badly tilted hyperplane: on a 4-D cube with a duplicate and
@@ -10,14 +11,15 @@
 // bound but 26 times beyond the 1e-9 s contract. qhull merges such facets into their coplanar
 // neighbours; here the nearest one alone is refitted, after the run, as a merged facet:
 // - the cloud: every point within the facet's width (thickness, reach, offset rounding) of it;
-// - the normal n': the cloud's least-spread direction (its centred scatter's last eigenvector);
+// - the candidate normals n': the cloud's least-spread direction (its centred scatter's last
+//   eigenvector) and the hyperplane through every d of its points (while affordable);
 // - above: every z in conv(P) has n'.z <= U = max_j n'.p_j, so the ball of radius Q, inside
 //   conv(P), gives Q <= U (plus the rounding of those dot products, eps);
 // - below: the partial hull's boundary holds no point nearer the origin than
 //   min_F dist(0, F), and for the refitted facet dist(0, F) >= min over its vertices of n'.v
 //   (|z| >= n'.z, and a linear function is least at a vertex); the other facets keep
 //   offset - nearest_error.
-// The refit is kept when n' supports the points more tightly than the facet's own plane can;
+// The best n' is kept when it supports the points more tightly than the facet's own plane can;
 // both brackets are honest, and the refit's lower end is never below the facet's.
 
 #include <Eigen/Eigenvalues>
