@@ -11,8 +11,9 @@
 // bound but 26 times beyond the 1e-9 s contract. qhull merges such facets into their coplanar
 // neighbours; here the nearest one alone is refitted, after the run, as a merged facet:
 // - the cloud: every point within the facet's width (thickness, reach, offset rounding) of it;
-// - the candidate normals n': the cloud's least-spread direction (its centred scatter's last
-//   eigenvector) and the hyperplane through every d of its points (while affordable);
+// - the candidate normals n': the cloud's least-spread direction (least_spread_plane: the last
+//   right singular vector of its centred matrix) and the hyperplane through every d of its points
+//   (while affordable);
 // - above: every z in conv(P) has n'.z <= U = max_j n'.p_j, so the ball of radius Q, inside
 //   conv(P), gives Q <= U (plus the rounding of those dot products, eps);
 // - below: the partial hull's boundary holds no point nearer the origin than
@@ -22,12 +23,11 @@
 // The best n' is kept when it supports the points more tightly than the facet's own plane can;
 // both brackets are honest, and the refit's lower end is never below the facet's.
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "../flat.h"
 #include "engine.h"
 
 namespace pqh::hull {
@@ -69,14 +69,11 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
   // its points while that costs at most kRefitBudget dot products. Each gives Q <= U_n.
   std::vector<Column> candidates;
   {
-    Column centroid = Column::Zero();
-    for (const std::int32_t index : cloud) centroid += at(index);
-    centroid /= static_cast<double>(cloud.size());
-    Eigen::Matrix<double, D, D> scatter = Eigen::Matrix<double, D, D>::Zero();
-    for (const std::int32_t index : cloud) scatter.noalias() += (at(index) - centroid) * (at(index) - centroid).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> solver(scatter);
-    if (solver.info() == Eigen::Success) {
-      Column normal = solver.eigenvectors().col(0);
+    Points scaled(D, static_cast<Eigen::Index>(cloud.size()));
+    for (std::size_t j = 0; j < cloud.size(); ++j) scaled.col(static_cast<Eigen::Index>(j)) = at(cloud[j]);
+    const FlatPlane flat = least_spread_plane(scaled);
+    if (flat.valid) {
+      Column normal = flat.normal;
       if (normal.dot(Eigen::Map<const Column>(facet.normal.data())) < 0.0) normal = -normal;
       candidates.push_back(normal);
     }
