@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "codec.h"
+#include "corpus_file.h"
 #include "pqh/check_hull.h"
 #include "pqh/min_norm.h"
 #include "pqh/oracle.h"
@@ -18,38 +18,6 @@
 
 namespace pqh {
 namespace {
-
-std::string read_file(const std::string& relative) {
-  std::ifstream in(std::string(PQH_SOURCE_DIR) + "/" + relative, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-Points decoded(const std::string& relative) {
-  const std::string bytes = read_file(relative);
-  return fuzz::decode_points(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-}
-
-std::string failures(const std::vector<oracle::Finding>& findings) {
-  std::string text;
-  for (const oracle::Finding& finding : findings) text += std::string(to_string(finding.failure)) + ": " + finding.message + "\n";
-  return text;
-}
-
-// Every algorithm agrees with the exact oracle (DESIGN.md's rule) and passes verify().
-void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact) {
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
-    const Result result = quality(points, algorithm);
-    ASSERT_EQ(result.status == Status::ok || result.status == Status::not_full_dimensional, true)
-        << to_string(algorithm) << ": " << result.message;
-    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
-    const oracle::Agreement agreement = oracle::compare(points, result, exact);
-    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
-    const oracle::Verdict verdict = oracle::verify(points, result);
-    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
-  }
-}
 
 // Wolfe's certificate on a file is narrower than `width` (times s), and every algorithm is exact
 // and certified.

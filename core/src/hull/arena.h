@@ -23,6 +23,9 @@ struct FacetRecord {
   /// neighbours[i] shares the ridge opposite vertices[i].
   std::array<std::int32_t, D> neighbours{};
   std::vector<std::int32_t> outside_set;  ///< points beyond the coplanar tolerance, contiguous
+  /// Points of no outside set within the thickness of this facet (qhull's coplanar points): the
+  /// facets that replace it test them again.
+  std::vector<std::int32_t> coplanar_set;
   std::int32_t furthest{-1};              ///< the outside point furthest above the facet
   double furthest_distance{0.0};
   Vector<D> low{};   ///< bounding box of the outside set (kept while points are added)
@@ -64,6 +67,7 @@ class FacetArena {
     facet.furthest = -1;
     facet.furthest_distance = 0.0;
     facet.outside_set.clear();
+    facet.coplanar_set.clear();
     facet.low.fill(INFINITY);
     facet.high.fill(-INFINITY);
     ++live_count_;
@@ -75,6 +79,7 @@ class FacetArena {
     facet.live = false;
     ++facet.generation;
     facet.outside_set.clear();
+    facet.coplanar_set.clear();
     free_.push_back(slot);
     --live_count_;
   }

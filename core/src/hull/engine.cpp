@@ -55,6 +55,8 @@ void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
 template <int D>
 template <typename Targets>
 void Engine<D>::assign(std::int32_t index, const Targets& targets) {
+  std::int32_t nearest = -1;
+  double nearest_height = -std::numeric_limits<double>::infinity();
   for (std::int32_t target : targets) {
     FacetRecord<D>& facet = arena_[target];
     const double height = distance(facet, index);
@@ -62,7 +64,9 @@ void Engine<D>::assign(std::int32_t index, const Targets& targets) {
       add_outside(facet, index, height);
       return;
     }
+    if (height > nearest_height) nearest_height = height, nearest = target;
   }
+  keep_if_coplanar(index, nearest, nearest_height);
 }
 
 template <int D>

@@ -135,12 +135,17 @@ class Engine final : public PartialHull {
     ++stats_.distance_tests;
     return dot<D>(facet.normal.data(), point(index)) - facet.offset;
   }
+  /// A point beyond no facet: kept in `facet`'s coplanar set when it lies within its thickness
+  /// (height >= -thickness), so that the facets replacing it test it again; else dropped.
+  void keep_if_coplanar(std::int32_t index, std::int32_t facet, double height) {
+    if (facet >= 0 && height >= -arena_[facet].thickness) arena_[facet].coplanar_set.push_back(index);
+  }
   [[nodiscard]] double unscale(double value) const;
   void set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const;
   /// A facet's thickness from its plane's conditioning (see set_plane).
   [[nodiscard]] double thickness(const Plane<D>& plane) const;
   /// Assigns a point to the first facet of `targets` it lies beyond (by more than that facet's
-  /// thickness), or drops it.
+  /// thickness), else keeps it as coplanar with the highest (keep_if_coplanar) or drops it.
   template <typename Targets>
   void assign(std::int32_t index, const Targets& targets);
 
@@ -179,6 +184,7 @@ class Engine final : public PartialHull {
     double thickness;
   };
   std::vector<ConePlane> cone_planes_;
+  std::vector<std::int32_t> beyond_;  ///< the facets across the horizon, once each
   std::vector<SubRidge> sub_ridges_;
   std::vector<std::pair<SubRidge, SubRidge>> pairs_;  ///< sub-ridges shared by two new facets
   struct HashSlot {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine.h"
 
@@ -348,6 +349,18 @@ bool Engine<D>::build_cone(std::int32_t apex, EngineOutput& output) {
 // inside that facet to the point leaves the new hull through the cone). Each goes to the first new
 // facet it is beyond; the others are now inside and dropped for good.
 //
+// In floating point two rules keep that argument honest (qhull's qh_partitionvisible with its
+// coplanar points and qh_findbesthorizon):
+// - a point within a facet's thickness is kept in its coplanar set, and the visible facets'
+//   coplanar points are placed again with their outside points: a facet that replaces a thick one
+//   may tilt, and a point dropped as coplanar then lay beyond the hull by far more than any
+//   facet's thickness (a 6-D set, a point 1.07e-9 beyond a facet at a check tolerance of 1.02e-9:
+//   corpus/quality_diff/regression-coplanar-point-beyond-later-facet.bin);
+// - a point beyond no new facet is tested against the facets across the horizon that the apex lies
+//   within the thickness of: such a facet is not visible, and the point may lie beyond it by more
+//   (a 6-D set at s = 1.2e103, a point 1e-7 s beyond one:
+//   corpus/quality_diff/regression-point-beyond-horizon-facet.bin).
+//
 // A point of a visible facet's set most likely lies beyond a new facet built on one of that facet's
 // own horizon ridges (a contiguous run of the cone), so those are tried first.
 template <int D>
@@ -362,36 +375,92 @@ void Engine<D>::partition_visible(std::int32_t apex) {
     plane.thickness = facet.thickness;
     cone_planes_.push_back(plane);
   }
+  // The facets across the horizon that every point beyond no new facet is tested against.
+  // Exactly, a facet N the apex lies below is rotated past, about their ridge, by the new facet F
+  // on it, so the wedge beyond N and the visible facet V lies beyond F: only a point within F's
+  // thickness of it can then lie beyond N, and only such points are tested against the whole
+  // horizon. The argument fails for an N the apex lies within the thickness of, and for every N
+  // when an absorbed facet (the apex within its thickness, possibly below it) is visible; those
+  // N are tested for every point. Both are rare.
+  bool absorbed = false;
+  for (std::int32_t slot : visible_) absorbed = absorbed || !(arena_[slot].apex_distance > arena_[slot].thickness);
+  beyond_.clear();
+  for (const HorizonRidge& ridge : horizon_) {
+    const FacetRecord<D>& facet = arena_[ridge.beyond];
+    if (absorbed || facet.apex_distance >= -facet.thickness) beyond_.push_back(ridge.beyond);
+  }
+  std::sort(beyond_.begin(), beyond_.end());
+  beyond_.erase(std::unique(beyond_.begin(), beyond_.end()), beyond_.end());
   const auto cone_size = static_cast<std::uint32_t>(cone_.size());
   std::int64_t tests = 0;
   for (std::size_t v = 0; v < visible_.size(); ++v) {
     const std::uint32_t begin = ridge_begin_[v];
     const std::uint32_t end = ridge_begin_[v + 1];
-    for (std::int32_t index : arena_[visible_[v]].outside_set) {
-      if (index == apex) continue;
-#if PQH_MUTANT_drop_redistribution  // mutant: the visible facets' points are dropped, not reassigned
-      continue;
-#endif
+    const auto place = [&](std::int32_t index) {
       const double* p = point(index);
       std::uint32_t hit = cone_size;
       double hit_height = 0.0;
+      bool coplanar = false;  // within some new facet's thickness
       const auto scan = [&](std::uint32_t from, std::uint32_t to) {
         for (std::uint32_t k = from; k < to; ++k) {
           const ConePlane& plane = cone_planes_[k];
           const double height = dot<D>(plane.normal.data(), p) - plane.offset;
           ++tests;
-          if (height > plane.thickness) {
-            hit = k;
-            hit_height = height;
-            return true;
+          // One comparison for the usual point, far below the plane.
+          if (height >= -plane.thickness) {
+            if (height > plane.thickness) {
+              hit = k;
+              hit_height = height;
+              return true;
+            }
+            coplanar = true;
           }
         }
         return false;
       };
       // This facet's own cone facets first, then the rest of the cone.
       if (!scan(begin, end) && !scan(0, begin)) scan(end, cone_size);
-      if (hit < cone_size) add_outside(arena_[cone_[hit]], index, hit_height);
+      if (hit < cone_size) {
+        add_outside(arena_[cone_[hit]], index, hit_height);
+        return;
+      }
+      const auto beyond = [&](std::int32_t slot) {
+        FacetRecord<D>& facet = arena_[slot];
+        const double height = distance(facet, index);
+        if (!(height > facet.thickness)) return false;
+        if (facet.outside_set.empty()) {
+          ++outside_facets_;
+          queue_.emplace_back(slot, facet.generation);
+        }
+        add_outside(facet, index, height);
+        return true;
+      };
+      for (const std::int32_t slot : beyond_) {
+        if (beyond(slot)) return;
+      }
+      if (!coplanar) return;
+      for (const HorizonRidge& ridge : horizon_) {
+        if (beyond(ridge.beyond)) return;
+      }
+      // The new facet the point lies highest above keeps it (a second pass, for the few).
+      std::uint32_t highest = 0;
+      double highest_height = -std::numeric_limits<double>::infinity();
+      for (std::uint32_t k = 0; k < cone_size; ++k) {
+        const double height = dot<D>(cone_planes_[k].normal.data(), p) - cone_planes_[k].offset;
+        if (height > highest_height) highest_height = height, highest = k;
+      }
+      tests += cone_size;
+      keep_if_coplanar(index, cone_[highest], highest_height);
+    };
+    const FacetRecord<D>& facet = arena_[visible_[v]];
+    for (std::int32_t index : facet.outside_set) {
+      if (index == apex) continue;
+#if PQH_MUTANT_drop_redistribution  // mutant: the visible facets' points are dropped, not reassigned
+      continue;
+#endif
+      place(index);
     }
+    for (std::int32_t index : facet.coplanar_set) place(index);
   }
   stats_.distance_tests += tests;
 }

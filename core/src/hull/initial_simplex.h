@@ -117,12 +117,22 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
   return true;
 }
 
-// Every point goes to the outside set of the first simplex facet it lies beyond; the rest are inside
-// (or coplanar) and never looked at again.
+// Every point goes to the outside set of the first simplex facet it lies beyond; the rest are
+// coplanar (kept, see keep_if_coplanar) or inside and never looked at again.
 template <int D>
 void Engine<D>::partition_all() {
-  // The simplex's own vertices need no exclusion: each lies on d facets and far below the last.
-  for (std::int32_t i = 0; i < n_; ++i) assign(i, cone_);
+  // The simplex's own vertices lie on d facets each: they are neither outside nor coplanar points.
+  // Facets 0 and 1 hold all d + 1 of them between them.
+  const auto is_vertex = [&](std::int32_t index) {
+    for (int f = 0; f < 2; ++f) {
+      const auto& vertices = arena_[cone_[static_cast<std::size_t>(f)]].vertices;
+      if (std::find(vertices.begin(), vertices.end(), index) != vertices.end()) return true;
+    }
+    return false;
+  };
+  for (std::int32_t i = 0; i < n_; ++i) {
+    if (!is_vertex(i)) assign(i, cone_);
+  }
   for (std::int32_t slot : cone_) add_facet_counts(slot);
 }
 

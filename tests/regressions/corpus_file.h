@@ -1,0 +1,51 @@
+#pragma once
+// What the regression tests share: a corpus file's points, the oracle's findings as text, and the
+// check that every algorithm is exact and certified on a set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec.h"
+#include "pqh/oracle.h"
+#include "pqh/points.h"
+#include "pqh/quality.h"
+
+namespace pqh {
+
+inline std::string read_file(const std::string& relative) {
+  std::ifstream in(std::string(PQH_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline Points decoded(const std::string& relative) {
+  const std::string bytes = read_file(relative);
+  return fuzz::decode_points(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+}
+
+inline std::string failures(const std::vector<oracle::Finding>& findings) {
+  std::string text;
+  for (const oracle::Finding& finding : findings) text += std::string(to_string(finding.failure)) + ": " + finding.message + "\n";
+  return text;
+}
+
+// Every algorithm agrees with the exact oracle (DESIGN.md's rule) and passes verify().
+inline void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact) {
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status == Status::ok || result.status == Status::not_full_dimensional, true)
+        << to_string(algorithm) << ": " << result.message;
+    EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+}
+
+}  // namespace pqh

@@ -1,0 +1,53 @@
+// Findings about the hull the engine builds (check_hull() failures whose answers were right),
+// one test per fix, each on its named file in corpus/quality_diff/.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "corpus_file.h"
+#include "pqh/check_hull.h"
+#include "pqh/oracle.h"
+#include "pqh/quality.h"
+
+namespace pqh {
+namespace {
+
+// Every hull-building algorithm's hull passes check_hull(), and every algorithm is exact and
+// certified.
+void expect_valid_hulls(const std::string& file) {
+  const Points points = decoded(file);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok) << file;
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
+    const HullCheck check = check_hull(points, result, options);
+    EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
+  }
+  expect_exact_and_certified(points, exact);
+}
+
+// Found by quality_diff (session 4's 30-minute campaign; "thin-facet-fold-3" in
+// corpus/open-findings/): quickhull's full hull had point 7 1.07e-9 beyond facet 24, at a check
+// tolerance of 1.02e-9, and in no outside set. The point had been dropped as within an earlier
+// facet's thickness; the facets that replaced that one tilted past it. Points dropped within a
+// facet's thickness are now kept as its coplanar points and placed again when it is replaced
+// (Engine::partition_visible, as qhull's coplanar sets).
+TEST(HullRegression, CoplanarPointIsPlacedAgainWhenItsFacetIsReplaced) {
+  expect_valid_hulls("corpus/quality_diff/regression-coplanar-point-beyond-later-facet.bin");
+}
+
+// Found by quality_diff (a 60 s run in session 4, then "zero claim without a certificate 2", then
+// "thin-facet-fold-7" in corpus/open-findings/): 6-D, s = 1.2e103, five points near the origin.
+// Point 11 lay 1.19e96 (1e-7 s) beyond facet 2 at a tolerance of 1.4e91, in no outside set: a
+// point of a visible facet's set beyond no new facet, but beyond a facet across the horizon that
+// the apex lay above within its thickness (so not visible). Such a point now goes to that facet's
+// outside set (Engine::partition_visible, as qhull's qh_findbesthorizon).
+TEST(HullRegression, PointBeyondAFacetAcrossTheHorizonIsKept) {
+  expect_valid_hulls("corpus/quality_diff/regression-point-beyond-horizon-facet.bin");
+}
+
+}  // namespace
+}  // namespace pqh
