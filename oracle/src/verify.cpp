@@ -202,7 +202,9 @@ class Checker {
     return plane;
   }
 
-  ClaimPlane claim_plane() {
+  // `require_support`: a violation beyond the tolerance fails (facet_not_supporting); a zero claim
+  // asks false, since it uses offset + violation as an upper bound only.
+  ClaimPlane claim_plane(bool require_support = true) {
     ClaimPlane result;
     detail::ExactPlane plane;
     if (!facet_plane(plane)) return result;
@@ -225,7 +227,7 @@ class Checker {
     result.violation2 = detail::scale_squared(mpq_class(violation * violation, norm), integers_.exponent);
     result.offset2.canonicalize();
     result.violation2.canonicalize();
-    if (beyond(result.violation2, tolerance_)) {
+    if (require_support && beyond(result.violation2, tolerance_)) {
       fail(Failure::facet_not_supporting, "a point lies " + number(detail::sqrt_nearest(result.violation2)) +
                                               " beyond the nearest facet's hyperplane (tolerance " +
                                               number(verdict_.tolerance) + ")");
@@ -531,7 +533,11 @@ class Checker {
       return;
     }
     if (witness_plane_supports_zero()) return;
-    const ClaimPlane plane = claim_plane();
+    // Any unit normal n gives Q <= max_j n.p_j, supporting or not (a ball of radius Q in conv(P)
+    // reaches that far along n; outside, the nearest point z* has n.z* >= -|z*|): a facet whose
+    // set-aside points lie 3.8e-7 s beyond it still bounds a zero claim at 1.2e103
+    // (corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin).
+    const ClaimPlane plane = claim_plane(false);
     if (!plane.valid) return;
     verdict_.certificate = "facet";
     // The plane moved out by its violation supports every point, so Q <= U = offset + violation

@@ -383,8 +383,13 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
 // difference a bound the core exceeded. A facet proves only Q <= offset + violation; verify() now
 // checks the claim against that.
 TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
+  // The third (a 60 s quality_diff run, -seed=18001, session 6; 6-D at s = 1.2e103, the exact Q
+  // -0.158): the facet's set-aside points lie 3.8e-7 s beyond it, and verify() failed the claim
+  // for a facet that does not support the points, though offset + violation still bounds Q. The
+  // file stays in corpus/open-findings/ for its hull's lost vertex.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
-                           "corpus/quality_diff/regression-zero-claim-facet-bracket.bin"}) {
+                           "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
+                           "corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
