@@ -356,10 +356,9 @@ bool Engine<D>::build_cone(std::int32_t apex, EngineOutput& output) {
 //   may tilt, and a point dropped as coplanar then lay beyond the hull by far more than any
 //   facet's thickness (a 6-D set, a point 1.07e-9 beyond a facet at a check tolerance of 1.02e-9:
 //   corpus/quality_diff/regression-coplanar-point-beyond-later-facet.bin);
-// - a point beyond no new facet is tested against the facets across the horizon that the apex lies
-//   within the thickness of: such a facet is not visible, and the point may lie beyond it by more
-//   (a 6-D set at s = 1.2e103, a point 1e-7 s beyond one:
-//   corpus/quality_diff/regression-point-beyond-horizon-facet.bin).
+// - a point beyond no new facet is tested against the facets across the horizon where the exact
+//   argument fails (below): it may lie beyond one by more than its thickness (a 6-D set at
+//   s = 1.2e103, a point 1e-7 s beyond one: corpus/quality_diff/regression-point-beyond-horizon-facet.bin).
 //
 // A point of a visible facet's set most likely lies beyond a new facet built on one of that facet's
 // own horizon ridges (a contiguous run of the cone), so those are tried first.
