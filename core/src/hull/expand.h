@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine.h"
 
@@ -398,9 +399,7 @@ void Engine<D>::partition_visible(std::int32_t apex) {
       const double* p = point(index);
       std::uint32_t hit = cone_size;
       double hit_height = 0.0;
-      // The new facet whose thickness the point lies within, highest above it (none: cone_size).
-      std::uint32_t coplanar = cone_size;
-      double coplanar_height = 0.0;
+      bool coplanar = false;  // within some new facet's thickness
       const auto scan = [&](std::uint32_t from, std::uint32_t to) {
         for (std::uint32_t k = from; k < to; ++k) {
           const ConePlane& plane = cone_planes_[k];
@@ -413,7 +412,7 @@ void Engine<D>::partition_visible(std::int32_t apex) {
               hit_height = height;
               return true;
             }
-            if (coplanar == cone_size || height > coplanar_height) coplanar = k, coplanar_height = height;
+            coplanar = true;
           }
         }
         return false;
@@ -438,11 +437,19 @@ void Engine<D>::partition_visible(std::int32_t apex) {
       for (const std::int32_t slot : beyond_) {
         if (beyond(slot)) return;
       }
-      if (coplanar == cone_size) return;
+      if (!coplanar) return;
       for (const HorizonRidge& ridge : horizon_) {
         if (beyond(ridge.beyond)) return;
       }
-      arena_[cone_[coplanar]].coplanar_set.push_back(index);
+      // The new facet the point lies highest above keeps it (a second pass, for the few).
+      std::uint32_t highest = 0;
+      double highest_height = -std::numeric_limits<double>::infinity();
+      for (std::uint32_t k = 0; k < cone_size; ++k) {
+        const double height = dot<D>(cone_planes_[k].normal.data(), p) - cone_planes_[k].offset;
+        if (height > highest_height) highest_height = height, highest = k;
+      }
+      tests += cone_size;
+      keep_if_coplanar(index, cone_[highest], highest_height);
     };
     const FacetRecord<D>& facet = arena_[visible_[v]];
     for (std::int32_t index : facet.outside_set) {
