@@ -1,6 +1,6 @@
 #pragma once
-// What the regression tests share: a corpus file's points, the oracle's findings as text, and the
-// check that every algorithm is exact and certified on a set.
+// What the regression tests share: a corpus file's points, the oracle's findings as text, the
+// check that every algorithm is exact and certified on a set, and that every hull is valid.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "codec.h"
+#include "pqh/check_hull.h"
 #include "pqh/oracle.h"
 #include "pqh/points.h"
 #include "pqh/quality.h"
@@ -46,6 +47,24 @@ inline void expect_exact_and_certified(const Points& points, const oracle::Exact
     const oracle::Verdict verdict = oracle::verify(points, result);
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
   }
+}
+
+
+// Every hull-building algorithm's hull passes check_hull(), and every algorithm is exact and
+// certified.
+inline void expect_valid_hulls(const std::string& file) {
+  const Points points = decoded(file);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok) << file;
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
+    const HullCheck check = check_hull(points, result, options);
+    EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
+  }
+  expect_exact_and_certified(points, exact);
 }
 
 }  // namespace pqh

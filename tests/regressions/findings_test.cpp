@@ -271,22 +271,8 @@ TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
 TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   for (const char* file : {"corpus/quality_diff/regression-needle-no-horizon.bin",
                            "corpus/quality_diff/regression-subnormal-no-horizon.bin"}) {
-    const Points points = decoded(file);
-    ASSERT_EQ(points.rows(), 3) << file;
-    const oracle::ExactResult exact = oracle::exact_quality(points);
-    ASSERT_EQ(exact.status, Status::ok) << file;
-    Options options;
-    options.keep_hull = true;
-    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-      const Result result = quality(points, algorithm, options);
-      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
-      const oracle::Agreement agreement = oracle::compare(points, result, exact);
-      EXPECT_TRUE(agreement.agree) << file << " " << to_string(algorithm) << "\n" << failures(agreement.findings);
-      const oracle::Verdict verdict = oracle::verify(points, result);
-      EXPECT_TRUE(verdict.ok) << file << " " << to_string(algorithm) << "\n" << failures(verdict.findings);
-      const HullCheck check = check_hull(points, result, options);
-      EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
-    }
+    ASSERT_EQ(decoded(file).rows(), 3) << file;
+    expect_valid_hulls(file);
   }
 }
 

@@ -12,23 +12,6 @@
 namespace pqh {
 namespace {
 
-// Every hull-building algorithm's hull passes check_hull(), and every algorithm is exact and
-// certified.
-void expect_valid_hulls(const std::string& file) {
-  const Points points = decoded(file);
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok) << file;
-  Options options;
-  options.keep_hull = true;
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm, options);
-    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
-    const HullCheck check = check_hull(points, result, options);
-    EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
-  }
-  expect_exact_and_certified(points, exact);
-}
-
 // Found by quality_diff (session 4's 30-minute campaign; "thin-facet-fold-3" in
 // corpus/open-findings/): quickhull's full hull had point 7 1.07e-9 beyond facet 24, at a check
 // tolerance of 1.02e-9, and in no outside set. The point had been dropped as within an earlier
