@@ -49,7 +49,6 @@ inline void expect_exact_and_certified(const Points& points, const oracle::Exact
   }
 }
 
-
 // Every hull-building algorithm's hull passes check_hull(), and every algorithm is exact and
 // certified.
 inline void expect_valid_hulls(const std::string& file) {
