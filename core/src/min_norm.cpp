@@ -265,6 +265,7 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   std::vector<std::int32_t> refused;
   const double rounding_slack = 8.0 * static_cast<double>(d) * kUnitRoundoff * scaled_s;
   Eigen::Index stalls = 0;
+  double lowest = corral.squared_norm;
   while (true) {
     const std::int32_t most_opposed = scan(q, corral, refused);
     result.distance_tests += n;
@@ -293,8 +294,14 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
     // rise within that is a stall too: 8 points in 3-D (point-symmetric, collinear triples) rose
     // by one ulp on the step that would have sharpened a 1.8e-9 certificate
     // (corpus/lemmas/regression-wolfe-rounding-rise.bin).
+    //
+    // Progress is a new lowest |x|^2, not a fall from the last corral: a 4-D set at s = 4.8e148
+    // with many 1-ulp copies of one point went round five corrals, one fall and one rise within
+    // the slack each time, until the cap of 2400 major cycles
+    // (corpus/quality_diff/regression-wolfe-cycle-within-rounding.bin).
     const double slack = rounding_slack * std::sqrt(corral.squared_norm);
-    if (candidate.squared_norm < corral.squared_norm) {
+    if (candidate.squared_norm < lowest) {
+      lowest = candidate.squared_norm;
       stalls = 0;
     } else {
       if (candidate.squared_norm > corral.squared_norm + slack || ++stalls > d + 1) break;
