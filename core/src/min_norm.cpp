@@ -173,7 +173,7 @@ std::int32_t scan(const Points& q, Corral& corral, const std::vector<std::int32_
 // a valid lower bound, so the direction of the affine minimiser of the corral plus one of its most
 // opposed points, weights undropped, is tried too, and the narrower certificate kept; when that
 // minimiser lies in conv(P) (no negative weight) it replaces the corral, so the witness is sharp too.
-void sharpen_certificate(const Points& q, Corral& corral) {
+void probe_opposed_points(const Points& q, Corral& corral) {
   // The d + 1 most opposed points are each tried, not only the first: on 8 points in 3-D whose
   // min-norm point gives a third point a weight of 9e-13, the most opposed to the edge's direction
   // was another point, and its face certified 2.4e-7 against the exact face's 1e-15
@@ -211,6 +211,30 @@ void sharpen_certificate(const Points& q, Corral& corral) {
     const double lower = std::max(0.0, (direction.transpose() * q).minCoeff() / direction_norm);
     corral.kkt_bound = std::min(corral.kkt_bound, std::max(0.0, std::sqrt(corral.squared_norm) - lower));
   }
+}
+
+// Wolfe's major cycles again from the corral, now keeping weights below weight_tolerance, for
+// up to 2d + 3 steps, then probe_opposed_points(). Each corral's certificate is honest, so the
+// narrowest seen is kept. A min-norm point 1e-13 from a vertex lies on a triangle whose two other
+// weights are about 2e-13; the main loop, which drops such weights, ended at the vertex, and one
+// probe from it certified 4.6e-7 against verify()'s 2e-9
+// (corpus/lemmas/regression-wolfe-two-tiny-weights.bin). On a 4-D set at s = 32 the main loop
+// stalled on a corral 3.7e-7 from the true one, and the answer was twice the distance
+// (corpus/lemmas/regression-wolfe-stalled-far-from-the-answer.bin). Both end exact here.
+void sharpen_certificate(const Points& q, Corral& corral) {
+  MinNormOptions every_weight;  // minor_cycles() reads only the weight tolerance
+  every_weight.weight_tolerance = 0.0;
+  Corral walk = corral;
+  const Eigen::Index steps = 2 * q.rows() + 3;
+  for (Eigen::Index step = 0; step < steps; ++step) {
+    const std::int32_t most_opposed = scan(q, walk);
+    if (walk.kkt_bound < corral.kkt_bound) corral = walk;
+    if (std::find(walk.indices.begin(), walk.indices.end(), most_opposed) != walk.indices.end()) break;
+    walk.indices.push_back(most_opposed);
+    walk.weights.push_back(0.0);
+    if (!minor_cycles(q, every_weight, walk)) break;
+  }
+  probe_opposed_points(q, corral);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // What the regression tests share: a corpus file's points, the oracle's findings as text, the
-// check that every algorithm is exact and certified on a set, and that every hull is valid.
+// check that every algorithm is exact and certified on a set, that every hull is valid, and that
+// Wolfe's certificate is sharp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "codec.h"
 #include "pqh/check_hull.h"
+#include "pqh/min_norm.h"
 #include "pqh/oracle.h"
 #include "pqh/points.h"
 #include "pqh/quality.h"
@@ -63,6 +65,19 @@ inline void expect_valid_hulls(const std::string& file) {
     const HullCheck check = check_hull(points, result, options);
     EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
   }
+  expect_exact_and_certified(points, exact);
+}
+
+// Wolfe's certificate on a file is narrower than `width` (times s), and every algorithm is exact
+// and certified.
+inline void expect_sharp_wolfe(const std::string& file, double width, const std::string& before) {
+  const Points points = decoded(file);
+  const double s = points.cwiseAbs().maxCoeff();
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok) << file;
+  EXPECT_LT(wolfe.error_bound, width * s) << file << ": " << before;
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
   expect_exact_and_certified(points, exact);
 }
 

@@ -19,19 +19,6 @@
 namespace pqh {
 namespace {
 
-// Wolfe's certificate on a file is narrower than `width` (times s), and every algorithm is exact
-// and certified.
-void expect_sharp_wolfe(const std::string& file, double width, const std::string& before) {
-  const Points points = decoded(file);
-  const double s = points.cwiseAbs().maxCoeff();
-  const MinNormResult wolfe = min_norm_point(points);
-  ASSERT_EQ(wolfe.status, Status::ok) << file;
-  EXPECT_LT(wolfe.error_bound, width * s) << file << ": " << before;
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
-  expect_exact_and_certified(points, exact);
-}
-
 // Found by the gate's corpus check: points within 1e-13 of a cube's surface (`rbox 100 D3 t603
 // W1e-13`). The full hull's nearest facet had a vertex 4.5e-10 above it (a thin facet amplifying
 // a coplanar drop), while the error bound, summed from each rule's own loss, said 8.6e-11. The

@@ -32,5 +32,28 @@ TEST(WolfeRegression, CycleWithinRoundingEndsAsAStall) {
   }
 }
 
+// Found by lemmas (60 s, -seed=18002, session 6) and by session 6's campaign (-seed=19002): the
+// min-norm point within 1e-12 of a vertex, on a triangle whose two other weights are about 2e-13
+// and 9e-13, below weight_tolerance (1e-12). The main loop ended at the vertex or an edge, and
+// the one probe from there certified 4.6e-7 and 7.6e-7 (verify()'s Wolfe test: 2e-9 and 4e-9),
+// though the answers were exact. sharpen_certificate() now runs Wolfe's steps again keeping
+// such weights, and reaches the triangle.
+TEST(WolfeRegression, TinyWeightsAreKeptWhenSharpening) {
+  expect_sharp_wolfe("corpus/lemmas/regression-wolfe-two-tiny-weights.bin", 1e-12, "the certificate had been 4.6e-7 wide");
+  expect_sharp_wolfe("corpus/lemmas/regression-wolfe-two-tiny-weights-2.bin", 1e-12, "the certificate had been 7.6e-7 wide");
+}
+
+// Found by session 6's campaign (lemmas, -seed=19002): 16 points in 4-D at s = 32, near-coplanar
+// groups at 7e-7. The main loop stalled on a corral whose point was 7.45e-7 from the origin,
+// twice the exact distance 3.73e-7: within its bound (7.07e-7) but 12 times DESIGN.md's 1e-9 s.
+// The steps of sharpen_certificate() reach the exact distance.
+TEST(WolfeRegression, StallFarFromTheAnswerIsSharpened) {
+  const std::string file = "corpus/lemmas/regression-wolfe-stalled-far-from-the-answer.bin";
+  const MinNormResult wolfe = min_norm_point(decoded(file));
+  ASSERT_EQ(wolfe.status, Status::ok) << file;
+  EXPECT_NEAR(wolfe.distance, 3.7252902829187907e-07, 1e-15) << file << ": the distance had been 7.45e-7";
+  expect_sharp_wolfe(file, 1e-12, "the certificate had been 7.07e-7 wide");
+}
+
 }  // namespace
 }  // namespace pqh
