@@ -32,5 +32,20 @@ TEST(HullRegression, PointBeyondAFacetAcrossTheHorizonIsKept) {
   expect_valid_hulls("corpus/quality_diff/regression-point-beyond-horizon-facet.bin");
 }
 
+// Found by quality_diff (60 s runs in session 5, -seeds 17001, 17021, 17031, and session 6's
+// campaign; "needle-lost-point{,-2,-3}" and "campaign6-hull-{6,8}" in corpus/open-findings/):
+// a cluster far below the facets' resolution next to far points. An expansion absorbed facets
+// the apex lay below (within their thickness), and a vertex of theirs that no horizon ridge kept
+// ended 0.17 to 0.5 beyond a new facet (tolerance 7e-4 to 0.08), in no outside set. The apex of
+// such an expansion is now set aside (Engine::loses_a_vertex), so each file's hull keeps its
+// vertices and reports the set-aside point.
+TEST(HullRegression, AbsorptionThatWouldLoseAVertexSetsTheApexAside) {
+  for (const std::string suffix : {"", "-2", "-3", "-4", "-5"}) {
+    const std::string file = "corpus/quality_diff/regression-absorbed-vertex-sticks-out" + suffix + ".bin";
+    expect_valid_hulls(file);
+    EXPECT_FALSE(quality(decoded(file), Algorithm::quickhull).skipped_points.empty()) << file;
+  }
+}
+
 }  // namespace
 }  // namespace pqh

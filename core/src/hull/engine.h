@@ -93,6 +93,7 @@ class Engine final : public PartialHull {
   template <typename Absorb>
   bool absorb_for_convexity(const Absorb& absorb);
   bool build_cone(std::int32_t apex, EngineOutput& output);
+  bool loses_a_vertex();
   void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
   // engine.cpp

@@ -27,7 +27,7 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
   do {
     grow_visible(apex);
   } while (build_horizon(apex));
-  if (!horizon_.empty() && (pinched_ || dented_)) {
+  if (!horizon_.empty() && (pinched_ || dented_ || loses_a_vertex())) {
     skip_apex(facet, apex);
     return true;
   }
@@ -231,6 +231,40 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     }
   }
   return absorbed;
+}
+
+// The rule for an absorbed facet's vertices: a vertex of the visible region that no horizon ridge
+// keeps leaves the hull, which in exact arithmetic is right only for a region the apex sees. An
+// absorbed facet (the apex within its thickness, perhaps below it) breaks that: a cluster 1e-9 s
+// across with a far duplicated point had the first expansion absorb two needle facets 0.39 above
+// the apex, and their vertex 6 ended 0.167 beyond a new facet whose tolerance was 7e-4, in no
+// outside set (corpus/quality_diff/regression-absorbed-vertex-sticks-out.bin). Placing such a vertex again
+// cycled; so when one would lie beyond a new facet by more than its thickness, the apex is set
+// aside instead (skip_apex), as for a dent, and the hull keeps every vertex. Only expansions with
+// an absorbed facet are tested, so the usual expansion pays nothing.
+template <int D>
+bool Engine<D>::loses_a_vertex() {
+  const bool absorbed = std::any_of(visible_.begin(), visible_.end(), [this](std::int32_t slot) {
+    return !(arena_[slot].apex_distance > arena_[slot].thickness);
+  });
+  if (!absorbed) return false;
+  std::vector<std::int32_t> kept;
+  for (const HorizonRidge& ridge : horizon_) {
+    for (int j = 0; j < D; ++j) {
+      if (j != ridge.slot) kept.push_back(arena_[ridge.visible].vertices[static_cast<std::size_t>(j)]);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  for (const std::int32_t slot : visible_) {
+    for (const std::int32_t vertex : arena_[slot].vertices) {
+      if (std::binary_search(kept.begin(), kept.end(), vertex)) continue;
+      for (const Plane<D>& plane : planes_) {
+        ++stats_.distance_tests;
+        if (dot<D>(plane.normal.data(), point(vertex)) - plane.offset > thickness(plane)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 // The rule for a pinch that absorption cannot repair: the apex is set aside, as qhull sets aside
