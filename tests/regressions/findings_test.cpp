@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "corpus_file.h"
@@ -505,17 +506,22 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
 // - lemmas (60 s, -seed=17011, session 5), 6-D, s = 1.2e103, two points near the origin: the
 //   refitted plane (U = 0 within 1e-106 s) touched the points at the run's own vertices only, and
 //   the refit was dropped for want of another point on it; a merged facet now lists its cloud.
+// Since session 7 the first file's run keeps point 7 (Engine::rescue_coplanar finds it beyond a
+// neighbour of the facet it was coplanar with, before the run ends), so its own facet is the true
+// one and needs no refit; the other three still end on a merged facet.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
-  for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
-                           "corpus/lemmas/regression-refit-origin-on-the-hull.bin",
-                           "corpus/lemmas/regression-refit-zero-claim.bin",
-                           "corpus/lemmas/regression-refit-touches-its-own-vertices.bin"}) {
+  for (const auto& [file, merged] : {std::pair{"corpus/quality_diff/regression-refit-thick-nearest-facet.bin", false},
+                                     std::pair{"corpus/lemmas/regression-refit-origin-on-the-hull.bin", true},
+                                     std::pair{"corpus/lemmas/regression-refit-zero-claim.bin", true},
+                                     std::pair{"corpus/lemmas/regression-refit-touches-its-own-vertices.bin", true}}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
     expect_exact_and_certified(points, exact);
     const Result result = quality(points, Algorithm::quickhull);
-    EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << file << ": a merged facet";
+    if (merged) {
+      EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << file << ": a merged facet";
+    }
   }
 }
 

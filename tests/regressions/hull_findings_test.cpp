@@ -47,5 +47,17 @@ TEST(HullRegression, AbsorptionThatWouldLoseAVertexSetsTheApexAside) {
   }
 }
 
+// Found by quality_diff (session 4's campaign, "thin-facet-fold-4", and session 6's,
+// "campaign6-hull-{1,2,5}" in corpus/open-findings/): a point kept as coplanar with a thick facet
+// (1.5e-10 above one of thickness 1e-4, in 3-D) lay far beyond a neighbour of that facet (0.158 at
+// a tolerance of 4e-4), and no expansion tested it since it was in no outside set. Before the run
+// ends, each coplanar point now walks to the facets it lies above (Engine::rescue_coplanar) and
+// joins the outside set of one it lies beyond.
+TEST(HullRegression, CoplanarPointBeyondANeighbourIsRescued) {
+  for (const std::string suffix : {"", "-2", "-3", "-4"}) {
+    expect_valid_hulls("corpus/quality_diff/regression-coplanar-point-beyond-neighbour" + suffix + ".bin");
+  }
+}
+
 }  // namespace
 }  // namespace pqh

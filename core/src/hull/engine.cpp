@@ -108,6 +108,7 @@ EngineOutput Engine<D>::run() {
 #endif
       lemma2_phase = false;
       chosen = quickhull_select();
+      if (chosen < 0 && rescue_coplanar()) continue;
       if (chosen < 0) break;  // no outside set left: the full hull
     } else {
       if (!lemma2_phase) {
@@ -133,6 +134,7 @@ EngineOutput Engine<D>::run() {
       if (arena_[chosen].outside_set.empty() &&
           !(input_.options.verify_lemma2 && collect_beyond(chosen))) {
 #endif
+        if (input_.options.verify_lemma2 && rescue_coplanar()) continue;
         nearest = chosen;
         break;
       }
@@ -252,6 +254,65 @@ bool Engine<D>::collect_beyond(std::int32_t slot) {
   ++outside_facets_;
   queue_.emplace_back(slot, candidate.generation);
   return true;
+}
+
+// The rule for coplanar points when the run would end: a point within a facet's thickness but
+// above its plane is outside the hull by a hair, in no outside set, so an expansion elsewhere
+// does not test it and may build a facet it lies clearly beyond. A 3-D set, 4 facets: point 5,
+// 1.5e-10 above a facet of thickness 1e-4, ended 0.158 beyond a neighbour of it at a tolerance of
+// 4e-4 (corpus/quality_diff/regression-coplanar-point-beyond-neighbour.bin). So before the run
+// ends, each coplanar point walks from its facet to the neighbour it lies highest above while its
+// height rises (qhull's qh_findbest); beyond some facet's thickness on the way it joins that
+// facet's outside set and the run goes on. A point found so twice is set aside (skip_apex's rule), so this ends. Returns
+// whether a point moved.
+template <int D>
+bool Engine<D>::rescue_coplanar() {
+  bool moved = false;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (!arena_[slot].live) continue;
+    std::vector<std::int32_t>& set = arena_[slot].coplanar_set;
+    for (std::size_t i = 0; i < set.size();) {
+      const std::int32_t index = set[i];
+      std::int32_t at = slot;
+      double height = distance(arena_[slot], index);
+      bool beyond = height > arena_[at].thickness;
+      while (!beyond) {
+        std::int32_t next = -1;
+        double next_height = height;
+        for (const std::int32_t neighbour : arena_[at].neighbours) {
+          const double above = distance(arena_[neighbour], index);
+          if (above > arena_[neighbour].thickness) {
+            next = neighbour, next_height = above, beyond = true;
+            break;
+          }
+          if (above > next_height) next = neighbour, next_height = above;
+        }
+        if (next < 0) break;
+        at = next;
+        height = next_height;
+      }
+      if (!beyond) {
+        ++i;
+        continue;
+      }
+      set[i] = set.back();
+      set.pop_back();
+      moved = true;
+      if (rescued_.empty()) rescued_.assign(static_cast<std::size_t>(n_), false);
+      if (rescued_[static_cast<std::size_t>(index)]) {
+        skipped_.push_back(index);
+        continue;
+      }
+      rescued_[static_cast<std::size_t>(index)] = true;
+      FacetRecord<D>& target = arena_[at];
+      if (target.outside_set.empty()) {
+        ++outside_facets_;
+        queue_.emplace_back(at, target.generation);
+      }
+      add_outside(target, index, height);
+    }
+  }
+  return moved;
 }
 
 // The furthest point of a facet's outside set, after points left it (0 and -1 when it is empty).

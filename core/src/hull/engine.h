@@ -101,6 +101,7 @@ class Engine final : public PartialHull {
   std::int32_t nearest_by_scan() const;
   std::int32_t nearest_by_heap();
   bool collect_beyond(std::int32_t slot);
+  bool rescue_coplanar();
   void refresh_furthest(FacetRecord<D>& facet);
   void add_facet_counts(std::int32_t slot);
   void remove_facet_counts(std::int32_t slot);
@@ -197,7 +198,8 @@ class Engine final : public PartialHull {
   std::uint32_t table_stamp_{0};
   bool pinched_{false};
   bool dented_{false};  ///< the cone would be concave beyond thickness, and absorbing cannot help
-  std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside
+  std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside, and points rescue_coplanar did
+  std::vector<bool> rescued_;          ///< points rescue_coplanar moved once (sized on first use)
 };
 
 }  // namespace pqh::hull
