@@ -258,5 +258,27 @@ TEST(Verify, FailureNamesAreSnakeCase) {
   EXPECT_EQ(to_string(Failure::bound_exceeded), "bound_exceeded");
 }
 
+// A zero claim's facet bounds Q from above by offset + violation whether or not it supports the
+// points (any unit normal does). Here the facet through (-1, c) and (1, c), c = 2e-9, has the
+// origin, a vertex, c beyond it: twice the tolerance (1e-9 s), and Q = 0 exactly. verify() once
+// asked that facet to support the points and failed the right answer; the fuzzer file that found
+// it (a 6-D set at s = 1.2e103, corpus/quality_diff/regression-dent-11.bin) no longer reaches
+// this path since session 7, the core's own facet there supporting the points.
+TEST(Verify, ZeroClaimFacetNeedNotSupportThePoints) {
+  Points points(2, 4);
+  points << -1.0, 1.0, 0.0, 0.0,
+            2e-9, 2e-9, 1.0, 0.0;
+  Result r = claim(0.0, {0, 1});
+  r.dimension = 2;
+  r.points = 4;
+  r.nearest_normal = Eigen::Vector2d(0.0, -1.0);
+  r.nearest_offset = -2e-9;
+  r.error_bound = 1e-9;
+  const Verdict v = verify(points, r);
+  EXPECT_TRUE(v.ok) << describe(v);
+  EXPECT_EQ(v.certificate, "facet");
+  EXPECT_FALSE(has(v, Failure::facet_not_supporting)) << describe(v);
+}
+
 }  // namespace
 }  // namespace pqh::oracle

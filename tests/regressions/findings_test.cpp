@@ -318,13 +318,14 @@ TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
     EXPECT_EQ(verdict.certificate, "witness-plane") << to_string(algorithm);
     // The bound covers the hull's side: the nearest facet's plane, moved out to support every
-    // point, is that far from the origin. Since session 5 that facet is refitted (hull/refit.h):
-    // a merged facet whose plane supports the points within t, where the thick one was 1e-7 s off.
+    // point, is that far from the origin. In session 5 that facet was refitted (hull/refit.h) into
+    // a merged facet whose plane supports the points within t, where the thick one was 1e-7 s off;
+    // since session 7 the run's own facet does (the dent rule of absorb_for_convexity absorbs the
+    // facets that tilted it).
     double reach = 0.0;
     for (Eigen::Index j = 0; j < points.cols(); ++j) {
       reach = std::max(reach, result.nearest_normal.dot(points.col(j)) - result.nearest_offset);
     }
-    EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << to_string(algorithm);
     EXPECT_LT(reach, 1e-9 * s) << to_string(algorithm);
     EXPECT_GE(result.error_bound, result.nearest_offset + reach) << to_string(algorithm);
   }
@@ -359,11 +360,13 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
 TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   // The third (a 60 s quality_diff run, -seed=18001, session 6; 6-D at s = 1.2e103, the exact Q
   // -0.158): the facet's set-aside points lie 3.8e-7 s beyond it, and verify() failed the claim
-  // for a facet that does not support the points, though offset + violation still bounds Q. The
-  // file stays in corpus/open-findings/ for its hull's lost vertex.
+  // for a facet that does not support the points, though offset + violation still bounds Q.
+  // Since session 7 the core's facet there supports the points (the file is now
+  // regression-dent-11.bin, fixed by the dent rule), so verify()'s path for a facet that does not
+  // is tested on a hand-made claim: Verify.ZeroClaimFacetNeedNotSupportThePoints.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
-                           "corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin"}) {
+                           "corpus/quality_diff/regression-dent-11.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
@@ -506,12 +509,14 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
 // - lemmas (60 s, -seed=17011, session 5), 6-D, s = 1.2e103, two points near the origin: the
 //   refitted plane (U = 0 within 1e-106 s) touched the points at the run's own vertices only, and
 //   the refit was dropped for want of another point on it; a merged facet now lists its cloud.
-// Since session 7 the first file's run keeps point 7 (Engine::rescue_coplanar finds it beyond a
-// neighbour of the facet it was coplanar with, before the run ends), so its own facet is the true
-// one and needs no refit; the other three still end on a merged facet.
+// Since session 7 the first two need no refit: the first file's run keeps point 7
+// (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before
+// the run ends), and the second's absorbs the horizon facet its apex lies above where the cone
+// would be concave (absorb_for_convexity), so each run's own facet is the true one. The other two
+// still end on a merged facet.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   for (const auto& [file, merged] : {std::pair{"corpus/quality_diff/regression-refit-thick-nearest-facet.bin", false},
-                                     std::pair{"corpus/lemmas/regression-refit-origin-on-the-hull.bin", true},
+                                     std::pair{"corpus/lemmas/regression-refit-origin-on-the-hull.bin", false},
                                      std::pair{"corpus/lemmas/regression-refit-zero-claim.bin", true},
                                      std::pair{"corpus/lemmas/regression-refit-touches-its-own-vertices.bin", true}}) {
     const Points points = decoded(file);

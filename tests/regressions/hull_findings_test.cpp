@@ -59,5 +59,19 @@ TEST(HullRegression, CoplanarPointBeyondANeighbourIsRescued) {
   }
 }
 
+// Found by quality_diff (sessions 4 to 6: 60 s runs, campaigns and the gate's smoke; the
+// "thin-facet-fold-{1,2,5,6}", "hull-fold-{8,9}", "campaign6-hull-{3,4,7,9}" and
+// "zero-claim-lost-vertex" files of corpus/open-findings/): ridges concave by 1.04 to 3.6 times
+// check_hull()'s tolerance, or a vertex that far beyond a facet, in 3-D to 6-D sets; every answer
+// was right. An apex within a horizon facet's thickness but above it, near the ridge, made a dent
+// that the lever amplified past the new facet's thickness, and only a dent beyond that thickness
+// absorbed the facet. A dent beyond eps now absorbs a facet the apex lies above
+// (absorb_for_convexity), as exact QuickHull would find it visible.
+TEST(HullRegression, DentBeyondEpsAbsorbsAFacetTheApexLiesAbove) {
+  for (const std::string suffix : {"", "-2", "-3", "-4", "-5", "-6", "-7", "-8", "-9", "-10", "-11"}) {
+    expect_valid_hulls("corpus/quality_diff/regression-dent" + suffix + ".bin");
+  }
+}
+
 }  // namespace
 }  // namespace pqh

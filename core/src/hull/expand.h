@@ -187,6 +187,14 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // apex lies on or below stays (coning over it from below would leave its far vertices outside).
 // When no such facet exists, dented_ makes expand() set the apex aside (skip_apex), as for a pinch:
 // the hull stays convex, and the error bound measures the point's loss. Returns whether it absorbed.
+//
+// Absorbing a facet the apex lies above is what exact QuickHull does (it is visible), so it is
+// done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
+// horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
+// apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
+// 3.6 times its tolerance in eleven fuzzer findings, corpus/quality_diff/regression-dent-*.bin).
+// Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
+// points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -206,11 +214,12 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     const std::int32_t far_a = arena_[ridge_a.visible].vertices[static_cast<std::size_t>(a.slot)];
     const std::int32_t far_b = arena_[ridge_b.visible].vertices[static_cast<std::size_t>(b.slot)];
     stats_.distance_tests += 2;
-    if (height(plane_a, far_b) > thickness(plane_a) || height(plane_b, far_a) > thickness(plane_b)) {
+    const double dent = std::max(height(plane_a, far_b), height(plane_b, far_a));
+    if (dent > eps_) {
       const bool first = absorb_above(ridge_a.beyond);
       const bool second = absorb_above(ridge_b.beyond);
       absorbed = absorbed || first || second;
-      dented_ = dented_ || !(first || second);
+      if (dent > std::min(thickness(plane_a), thickness(plane_b))) dented_ = dented_ || !(first || second);
     }
   }
   for (std::size_t k = 0; k < horizon_.size(); ++k) {
@@ -222,7 +231,7 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     for (std::int32_t vertex : beyond.vertices) {
       if (std::find(own.begin(), own.end(), vertex) != own.end()) continue;
       ++stats_.distance_tests;
-      if (height(planes_[k], vertex) > thickness(planes_[k])) {
+      if (height(planes_[k], vertex) > eps_) {
         const bool repaired = absorb_above(ridge.beyond);
         absorbed = absorbed || repaired;
         dented_ = dented_ || !repaired;
