@@ -2,7 +2,10 @@
 // one test per fix, each on its named file in corpus/quality_diff/.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "corpus_file.h"
 #include "pqh/check_hull.h"
@@ -71,6 +74,47 @@ TEST(HullRegression, DentBeyondEpsAbsorbsAFacetTheApexLiesAbove) {
   for (const std::string suffix : {"", "-2", "-3", "-4", "-5", "-6", "-7", "-8", "-9", "-10", "-11"}) {
     expect_valid_hulls("corpus/quality_diff/regression-dent" + suffix + ".bin");
   }
+}
+
+// The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
+// the Lemma 1 switch on.
+class BallBound : public Observer {
+ public:
+  void on_lemma1_switch(const PartialHull& hull) override {
+    switched_ = true;
+    record(hull);
+  }
+  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
+    if (switched_) record(hull);
+  }
+  std::vector<double> bounds;
+
+ private:
+  void record(const PartialHull& hull) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
+    bounds.push_back(smallest);
+  }
+  bool switched_{false};
+};
+
+// Found by lemmas (session 6's campaign, -seed=19002; "campaign6-ball-bound-decreases" in
+// corpus/open-findings/): 16 points in 4-D at s = 32. After the switch the bound went 18.47520861,
+// 18.47464478, 18.47520861: an expansion built a facet 5.6e-4 below the hull before it, in a dent
+// the old rule accepted (the answer, 18.4752, was exact). With the dent rule of
+// DentBeyondEpsAbsorbsAFacetTheApexLiesAbove the bound never decreases.
+TEST(HullRegression, InscribedBallBoundNeverDecreases) {
+  const Points points = decoded("corpus/lemmas/regression-ball-bound-dent.bin");
+  for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+    BallBound watcher;
+    const Result result = quality(points, algorithm, {}, &watcher);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    ASSERT_GE(watcher.bounds.size(), 2U) << to_string(algorithm);
+    for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
+      EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound) << to_string(algorithm) << " step " << i;
+    }
+  }
+  expect_exact_and_certified(points, oracle::exact_quality(points));
 }
 
 }  // namespace
