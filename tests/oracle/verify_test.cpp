@@ -261,9 +261,10 @@ TEST(Verify, FailureNamesAreSnakeCase) {
 // A zero claim's facet bounds Q from above by offset + violation whether or not it supports the
 // points (any unit normal does). Here the facet through (-1, c) and (1, c), c = 2e-9, has the
 // origin, a vertex, c beyond it: twice the tolerance (1e-9 s), and Q = 0 exactly. verify() once
-// asked that facet to support the points and failed the right answer; the fuzzer file that found
-// it (a 6-D set at s = 1.2e103, corpus/quality_diff/regression-dent-11.bin) no longer reaches
-// this path since session 7, the core's own facet there supporting the points.
+// asked that facet to support the points and failed the right answer. The fuzzer file that found
+// it (a 6-D set at s = 1.2e103, corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin)
+// reaches this path only while its hull defect stands (a first version of session 7's dent rule
+// fixed the defect, and the path went untested), so this claim keeps it tested.
 TEST(Verify, ZeroClaimFacetNeedNotSupportThePoints) {
   Points points(2, 4);
   points << -1.0, 1.0, 0.0, 0.0,

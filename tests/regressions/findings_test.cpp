@@ -360,13 +360,12 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
 TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   // The third (a 60 s quality_diff run, -seed=18001, session 6; 6-D at s = 1.2e103, the exact Q
   // -0.158): the facet's set-aside points lie 3.8e-7 s beyond it, and verify() failed the claim
-  // for a facet that does not support the points, though offset + violation still bounds Q.
-  // Since session 7 the core's facet there supports the points (the file is now
-  // regression-dent-11.bin, fixed by the dent rule), so verify()'s path for a facet that does not
-  // is tested on a hand-made claim: Verify.ZeroClaimFacetNeedNotSupportThePoints.
+  // for a facet that does not support the points, though offset + violation still bounds Q. The
+  // file stays in corpus/open-findings/ for its hull's lost vertex; verify()'s path is also tested
+  // on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
-                           "corpus/quality_diff/regression-dent-11.bin"}) {
+                           "corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;

@@ -198,6 +198,8 @@ class Engine final : public PartialHull {
   std::uint32_t table_stamp_{0};
   bool pinched_{false};
   bool dented_{false};  ///< the cone would be concave beyond thickness, and absorbing cannot help
+  bool strict_dents_{true};   ///< this attempt of expand() absorbs at a dent beyond eps
+  bool eps_absorbed_{false};  ///< it absorbed a facet for a dent within the thickness
   std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside, and points rescue_coplanar did
   std::vector<bool> rescued_;          ///< points rescue_coplanar moved once (sized on first use)
 };

@@ -14,22 +14,33 @@ namespace pqh::hull {
 template <int D>
 bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
   const std::int32_t apex = arena_[facet].furthest;
-  ++stamp_;
-  visible_.clear();
-  visible_head_ = 0;
-  FacetRecord<D>& start = arena_[facet];
-  start.mark = stamp_;
-  start.visible = true;
-  start.apex_distance = start.furthest_distance;
-  visible_.push_back(facet);
-  // Each round either settles the horizon or absorbs at least one more facet, so at most
-  // live_count rounds run.
-  do {
-    grow_visible(apex);
-  } while (build_horizon(apex));
-  if (!horizon_.empty() && (pinched_ || dented_ || loses_a_vertex())) {
-    skip_apex(facet, apex);
-    return true;
+  // The dent rule absorbs at eps first; when that ends in a set-aside apex (or no horizon), the
+  // expansion is found again with the rule at the thickness alone (see absorb_for_convexity).
+  for (strict_dents_ = true;; strict_dents_ = false) {
+    ++stamp_;
+    visible_.clear();
+    visible_head_ = 0;
+    eps_absorbed_ = false;
+    FacetRecord<D>& start = arena_[facet];
+    start.mark = stamp_;
+    start.visible = true;
+    start.apex_distance = start.furthest_distance;
+    visible_.push_back(facet);
+    // Each round either settles the horizon or absorbs at least one more facet, so at most
+    // live_count rounds run.
+    do {
+      grow_visible(apex);
+    } while (build_horizon(apex));
+    const bool skip = !horizon_.empty() && (pinched_ || dented_ || loses_a_vertex());
+    if (strict_dents_ && eps_absorbed_ && (skip || horizon_.empty())) {
+      for (const std::int32_t slot : visible_) arena_[slot].visible = false;
+      continue;
+    }
+    if (skip) {
+      skip_apex(facet, apex);
+      return true;
+    }
+    break;
   }
   if (horizon_.empty() || !build_cone(apex, output)) {
     output.ending = EngineOutput::Ending::failure;
@@ -192,9 +203,14 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
 // horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
 // apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
-// 3.6 times its tolerance in eleven fuzzer findings, corpus/quality_diff/regression-dent-*.bin).
+// 3.6 times its tolerance in nine fuzzer findings, corpus/quality_diff/regression-dent*.bin).
 // Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
 // points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
+// And when an absorption at eps leads to a set-aside apex anyway (a pinch, a dent beyond the
+// thickness, a lost vertex), expand() finds the expansion again with absorption at the thickness
+// alone (strict_dents_ false), as before the eps rule: on a shifted 6-D cross-polytope the eps
+// rule set a point aside and the answer became 0 with a bound of twice the exact Q 0.0088
+// (corpus/lemmas/regression-dent-sets-a-point-aside.bin).
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -214,12 +230,18 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     const std::int32_t far_a = arena_[ridge_a.visible].vertices[static_cast<std::size_t>(a.slot)];
     const std::int32_t far_b = arena_[ridge_b.visible].vertices[static_cast<std::size_t>(b.slot)];
     stats_.distance_tests += 2;
-    const double dent = std::max(height(plane_a, far_b), height(plane_b, far_a));
-    if (dent > eps_) {
+    const double height_a = height(plane_a, far_b);
+    const double height_b = height(plane_b, far_a);
+    const bool beyond_thickness = height_a > thickness(plane_a) || height_b > thickness(plane_b);
+    if (beyond_thickness || (strict_dents_ && (height_a > eps_ || height_b > eps_))) {
       const bool first = absorb_above(ridge_a.beyond);
       const bool second = absorb_above(ridge_b.beyond);
       absorbed = absorbed || first || second;
-      if (dent > std::min(thickness(plane_a), thickness(plane_b))) dented_ = dented_ || !(first || second);
+      if (beyond_thickness) {
+        dented_ = dented_ || !(first || second);
+      } else {
+        eps_absorbed_ = eps_absorbed_ || first || second;
+      }
     }
   }
   for (std::size_t k = 0; k < horizon_.size(); ++k) {
@@ -231,10 +253,16 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     for (std::int32_t vertex : beyond.vertices) {
       if (std::find(own.begin(), own.end(), vertex) != own.end()) continue;
       ++stats_.distance_tests;
-      if (height(planes_[k], vertex) > eps_) {
+      const double dent = height(planes_[k], vertex);
+      const bool beyond_thickness = dent > thickness(planes_[k]);
+      if (beyond_thickness || (strict_dents_ && dent > eps_)) {
         const bool repaired = absorb_above(ridge.beyond);
         absorbed = absorbed || repaired;
-        dented_ = dented_ || !repaired;
+        if (beyond_thickness) {
+          dented_ = dented_ || !repaired;
+        } else {
+          eps_absorbed_ = eps_absorbed_ || repaired;
+        }
       }
       break;
     }
