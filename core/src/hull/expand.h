@@ -203,7 +203,7 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
 // horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
 // apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
-// 3.6 times its tolerance in nine fuzzer findings, corpus/quality_diff/regression-dent*.bin).
+// 3.6 times its tolerance in nine fuzzer findings, corpus/held-out/quality_diff-regression-dent*.bin).
 // Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
 // points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
 // And when an absorption at eps leads to a set-aside apex anyway (a pinch, a dent beyond the
