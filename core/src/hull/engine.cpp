@@ -263,8 +263,8 @@ bool Engine<D>::collect_beyond(std::int32_t slot) {
 // 4e-4 (corpus/quality_diff/regression-coplanar-point-beyond-neighbour.bin). So before the run
 // ends, each coplanar point walks from its facet to the neighbour it lies highest above while its
 // height rises (qhull's qh_findbest); beyond some facet's thickness on the way it joins that
-// facet's outside set and the run goes on. A point found so twice is set aside (skip_apex's
-// rule), so this ends. Returns whether a point moved.
+// facet's outside set and the run goes on. A point found so twice is set aside (skip_apex's rule), so this ends. Returns
+// whether a point moved.
 template <int D>
 bool Engine<D>::rescue_coplanar() {
   bool moved = false;

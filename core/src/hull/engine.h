@@ -4,7 +4,6 @@
 // The member functions live in initial_simplex.h, expand.h and engine.cpp (which instantiates
 // Engine<2> .. Engine<8>).
 
-#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -95,12 +94,6 @@ class Engine final : public PartialHull {
   bool absorb_for_convexity(const Absorb& absorb);
   bool build_cone(std::int32_t apex, EngineOutput& output);
   bool loses_a_vertex();
-  /// Whether a visible facet was absorbed: the apex lies within its thickness, perhaps below it.
-  [[nodiscard]] bool any_absorbed() const {
-    return std::any_of(visible_.begin(), visible_.end(), [this](std::int32_t slot) {
-      return !(arena_[slot].apex_distance > arena_[slot].thickness);
-    });
-  }
   void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
   // engine.cpp

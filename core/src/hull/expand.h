@@ -275,13 +275,16 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
 // absorbed facet (the apex within its thickness, perhaps below it) breaks that: a cluster 1e-9 s
 // across with a far duplicated point had the first expansion absorb two needle facets 0.39 above
 // the apex, and their vertex 6 ended 0.167 beyond a new facet whose tolerance was 7e-4, in no
-// outside set (corpus/quality_diff/regression-absorbed-vertex-sticks-out.bin). Placing such a
-// vertex again cycled; so when one would lie beyond a new facet by more than its thickness, the
-// apex is set aside instead (skip_apex), as for a dent, and the hull keeps every vertex. Only
-// expansions with an absorbed facet are tested, so the usual expansion pays nothing.
+// outside set (corpus/quality_diff/regression-absorbed-vertex-sticks-out.bin). Placing such a vertex again
+// cycled; so when one would lie beyond a new facet by more than its thickness, the apex is set
+// aside instead (skip_apex), as for a dent, and the hull keeps every vertex. Only expansions with
+// an absorbed facet are tested, so the usual expansion pays nothing.
 template <int D>
 bool Engine<D>::loses_a_vertex() {
-  if (!any_absorbed()) return false;
+  const bool absorbed = std::any_of(visible_.begin(), visible_.end(), [this](std::int32_t slot) {
+    return !(arena_[slot].apex_distance > arena_[slot].thickness);
+  });
+  if (!absorbed) return false;
   std::vector<std::int32_t> kept;
   for (const HorizonRidge& ridge : horizon_) {
     for (int j = 0; j < D; ++j) {
@@ -449,7 +452,8 @@ void Engine<D>::partition_visible(std::int32_t apex) {
   // horizon. The argument fails for an N the apex lies within the thickness of, and for every N
   // when an absorbed facet (the apex within its thickness, possibly below it) is visible; those
   // N are tested for every point. Both are rare.
-  const bool absorbed = any_absorbed();
+  bool absorbed = false;
+  for (std::int32_t slot : visible_) absorbed = absorbed || !(arena_[slot].apex_distance > arena_[slot].thickness);
   beyond_.clear();
   for (const HorizonRidge& ridge : horizon_) {
     const FacetRecord<D>& facet = arena_[ridge.beyond];
