@@ -262,9 +262,9 @@ TEST(Verify, FailureNamesAreSnakeCase) {
 // points (any unit normal does). Here the facet through (-1, c) and (1, c), c = 2e-9, has the
 // origin, a vertex, c beyond it: twice the tolerance (1e-9 s), and Q = 0 exactly. verify() once
 // asked that facet to support the points and failed the right answer. The fuzzer file that found
-// it (a 6-D set at s = 1.2e103, corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin)
-// reaches this path only while its hull defect stands (a first version of session 7's dent rule
-// fixed the defect, and the path went untested), so this claim keeps it tested.
+// it (a 6-D set at s = 1.2e103, corpus/quality_diff/regression-refined-plane-hull-2.bin)
+// reached this path only through its hull defect, fixed since session 8 (refined planes), so this
+// claim keeps the path tested.
 TEST(Verify, ZeroClaimFacetNeedNotSupportThePoints) {
   Points points(2, 4);
   points << -1.0, 1.0, 0.0, 0.0,

@@ -360,12 +360,13 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
 TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   // The third (a 60 s quality_diff run, -seed=18001, session 6; 6-D at s = 1.2e103, the exact Q
   // -0.158): the facet's set-aside points lie 3.8e-7 s beyond it, and verify() failed the claim
-  // for a facet that does not support the points, though offset + violation still bounds Q. The
-  // file stays in corpus/open-findings/ for its hull's lost vertex; verify()'s path is also tested
-  // on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints.
+  // for a facet that does not support the points, though offset + violation still bounds Q. Its
+  // hull's lost vertex was fixed in session 8 (the refined planes of hull/refined_plane.h), and the
+  // file moved from corpus/open-findings/; verify()'s path for a facet that does not support the
+  // points is tested on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
-                           "corpus/open-findings/quality_diff-zero-claim-lost-vertex.bin"}) {
+                           "corpus/quality_diff/regression-refined-plane-hull-2.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
@@ -479,9 +480,12 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
 // 0.4999999869 was every algorithm's answer against the exact 0.5: 26 times the 1e-9 s contract,
 // though within the honest bound. The Lemma 2 facet, when a point lies beyond it, is now refitted
 // through its coplanar cloud (hull/refit.h) and reported as a merged facet.
+// Since session 8 the first file needs no refit: the thick facet's plane is refined
+// (hull/refined_plane.h), its thickness falls to about eps, and the run takes the point beyond it.
+// The second still ends on a merged facet.
 TEST(Regression, ThickNearestFacetIsRefitted) {
-  for (const char* file : {"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin",
-                           "corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin"}) {
+  for (const auto& [file, merged] : {std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin", false},
+                                     std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", true}}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
@@ -489,7 +493,9 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
     for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
       const Result result = quality(points, algorithm);
       EXPECT_NEAR(result.quality, 0.5, 1e-9) << file << " " << to_string(algorithm);
-      EXPECT_GT(result.nearest_facet.size(), 4U) << file << " " << to_string(algorithm) << ": a merged facet";
+      if (merged) {
+        EXPECT_GT(result.nearest_facet.size(), 4U) << file << " " << to_string(algorithm) << ": a merged facet";
+      }
     }
     expect_exact_and_certified(points, exact);
   }
@@ -511,21 +517,19 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
 // Since session 7 the first two need no refit: the first file's run keeps point 7
 // (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before
 // the run ends), and the second's absorbs the horizon facet its apex lies above where the cone
-// would be concave (absorb_for_convexity), so each run's own facet is the true one. The other two
-// still end on a merged facet.
+// would be concave (absorb_for_convexity), so each run's own facet is the true one. Since
+// session 8 the other two need none either: their thin facets' planes are refined
+// (hull/refined_plane.h), so the facet the run ends on supports the points. The refit's merged
+// facet is still tested by ThickNearestFacetIsRefitted's second file.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
-  for (const auto& [file, merged] : {std::pair{"corpus/quality_diff/regression-refit-thick-nearest-facet.bin", false},
-                                     std::pair{"corpus/lemmas/regression-refit-origin-on-the-hull.bin", false},
-                                     std::pair{"corpus/lemmas/regression-refit-zero-claim.bin", true},
-                                     std::pair{"corpus/lemmas/regression-refit-touches-its-own-vertices.bin", true}}) {
+  for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
+                           "corpus/lemmas/regression-refit-origin-on-the-hull.bin",
+                           "corpus/lemmas/regression-refit-zero-claim.bin",
+                           "corpus/lemmas/regression-refit-touches-its-own-vertices.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_TRUE(exact.status == Status::ok || exact.status == Status::not_full_dimensional) << file;
     expect_exact_and_certified(points, exact);
-    const Result result = quality(points, Algorithm::quickhull);
-    if (merged) {
-      EXPECT_GT(result.nearest_facet.size(), static_cast<std::size_t>(points.rows())) << file << ": a merged facet";
-    }
   }
 }
 

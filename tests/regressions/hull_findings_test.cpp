@@ -37,13 +37,15 @@ TEST(HullRegression, PointBeyondAFacetAcrossTheHorizonIsKept) {
 // a cluster far below the facets' resolution next to far points. An expansion absorbed facets
 // the apex lay below (within their thickness), and a vertex of theirs that no horizon ridge kept
 // ended 0.17 to 0.5 beyond a new facet (tolerance 7e-4 to 0.08), in no outside set. The apex of
-// such an expansion is now set aside (Engine::loses_a_vertex), so each file's hull keeps its
-// vertices and reports the set-aside point.
-TEST(HullRegression, AbsorptionThatWouldLoseAVertexSetsTheApexAside) {
+// such an expansion was set aside (Engine::loses_a_vertex, session 7), so each file's hull kept
+// its vertices. Since session 8 the needle facets' planes are refined (hull/refined_plane.h): their
+// thicknesses fall to about eps, the rule never fires on these files, and the hull keeps every
+// point, none set aside.
+TEST(HullRegression, AbsorbedVertexIsNotLost) {
   for (const std::string suffix : {"", "-2", "-3", "-4", "-5"}) {
     const std::string file = "corpus/quality_diff/regression-absorbed-vertex-sticks-out" + suffix + ".bin";
     expect_valid_hulls(file);
-    EXPECT_FALSE(quality(decoded(file), Algorithm::quickhull).skipped_points.empty()) << file;
+    EXPECT_TRUE(quality(decoded(file), Algorithm::quickhull).skipped_points.empty()) << file;
   }
 }
 
@@ -69,7 +71,7 @@ TEST(HullRegression, CoplanarPointBeyondANeighbourIsRescued) {
 // (absorb_for_convexity), as exact QuickHull would find it visible.
 TEST(HullRegression, DentBeyondEpsAbsorbsAFacetTheApexLiesAbove) {
   for (const std::string suffix : {"", "-2", "-3", "-4", "-5", "-6", "-7", "-8", "-9"}) {
-    expect_valid_hulls("corpus/held-out/quality_diff-regression-dent" + suffix + ".bin");
+    expect_valid_hulls("corpus/quality_diff/regression-dent" + suffix + ".bin");
   }
 }
 

@@ -29,7 +29,9 @@ Engine<D>::Engine(const EngineInput& input)
 #else
       eps_(input.tolerances.coplanar),
 #endif
-      lever_factor_(2.0 * std::sqrt(static_cast<double>(D))) {}
+      lever_factor_(2.0 * std::sqrt(static_cast<double>(D))),
+      refine_aspect_((input.options.refine_thickness_factor * input.tolerances.scale / input.tolerances.coplanar - 1.0) /
+                     lever_factor_) {}
 
 // A facet's thickness. A backward-stable QR leaves the normal tilted by about eps * l / (s * h)
 // (l: its longest edge, h: its thinnest height), which moves the distance of a point at lever
@@ -38,8 +40,12 @@ Engine<D>::Engine(const EngineInput& input)
 // face put 24 wrenches in one hyperplane; a triangle of it 1e4 times thinner than long tilted enough
 // (1e-9) to put a coplanar wrench "beyond" it by more than eps, and its expansion from that point
 // found no horizon to speak of, losing the point.
+// A refined plane (refined_plane.h) carries a bound on its tilt instead, which moves a point's
+// distance by at most tilt times its distance from the facet's vertices (the diameter, at most
+// lever_factor s).
 template <int D>
 double Engine<D>::thickness(const Plane<D>& plane) const {
+  if (plane.tilt > 0.0) return eps_ + lever_factor_ * input_.tolerances.scale * plane.tilt;
   return plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
                                 : std::numeric_limits<double>::infinity();
 }
@@ -435,8 +441,12 @@ double Engine<D>::nearest_error(std::int32_t slot) const {
     const double* p = corners[static_cast<std::size_t>(i)];
     lever2 = std::max(lever2, dot<D>(p, p) - facet.offset * facet.offset);
   }
-  const Plane<D> plane = plane_through<D>(corners, interior_.data());
+  const Plane<D> plane = facet_plane<D>(corners, interior_.data(), refine_aspect_);
   if (!(plane.min_height > 0.0)) return std::numeric_limits<double>::infinity();
+  // A refined normal: the tilt moves the offset by tilt * |vertex - foot|, plus tilt^2 |offset|.
+  if (plane.tilt > 0.0) {
+    return eps_ + plane.tilt * (std::sqrt(std::max(lever2, 0.0)) + plane.tilt * std::fabs(facet.offset));
+  }
   return eps_ * (1.0 + std::sqrt(std::max(lever2, 0.0)) / plane.min_height);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "arena.h"
+#include "refined_plane.h"
 #include "pqh/quality.h"
 
 namespace pqh::hull {
@@ -159,6 +160,9 @@ class Engine final : public PartialHull {
   Vector<D> interior_{};  ///< the initial simplex's centroid: inside every later hull
   Stats stats_;
   double lever_factor_{0.0};  ///< 2 sqrt(d): the longest distance between points, in units of s
+  /// The aspect (longest edge / thinnest height) above which a facet's QR thickness would exceed
+  /// Options::refine_thickness_factor * s, so facet_plane() refines its plane (refined_plane.h).
+  double refine_aspect_{0.0};
   std::uint32_t stamp_{0};
   std::int64_t nonpositive_facets_{0};  ///< live facets with offset <= 0 (Lemma 1's loop, lines 4-8)
   std::int64_t outside_facets_{0};      ///< live facets with a non-empty outside set

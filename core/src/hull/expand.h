@@ -136,7 +136,7 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
       if (j != ridge.slot) corners[static_cast<std::size_t>(m++)] = point(visible.vertices[static_cast<std::size_t>(j)]);
     }
     corners[D - 1] = point(apex);
-    planes_.push_back(plane_through<D>(corners, interior_.data()));
+    planes_.push_back(facet_plane<D>(corners, interior_.data(), refine_aspect_));
     if (planes_.back().apex_height < degenerate) absorb(ridge.beyond);
   }
   if (absorbed) return true;
@@ -198,12 +198,17 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // apex lies on or below stays (coning over it from below would leave its far vertices outside).
 // When no such facet exists, dented_ makes expand() set the apex aside (skip_apex), as for a pinch:
 // the hull stays convex, and the error bound measures the point's loss. Returns whether it absorbed.
+// A horizon ridge of an absorbed facet is tested even when the apex lies below the facet beyond:
+// a 3-D cluster 3e-9 s across with a far point had the apex absorb two needle facets within 1e-16
+// of it, and the new cluster facet over one's ridge left the facet beyond's vertex 0.5 (3e-11 s)
+// beyond it, at a check tolerance of 0.017 (corpus/quality_diff/regression-dent-across-absorbed-facet.bin;
+// before the planes of thin facets were refined, the lost-vertex rule set such apexes aside).
 //
 // Absorbing a facet the apex lies above is what exact QuickHull does (it is visible), so it is
 // done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
 // horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
 // apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
-// 3.6 times its tolerance in nine fuzzer findings, corpus/held-out/quality_diff-regression-dent*.bin).
+// 3.6 times its tolerance in nine fuzzer findings, corpus/quality_diff/regression-dent*.bin).
 // Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
 // points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
 // And when an absorption at eps leads to a set-aside apex anyway (a pinch, a dent beyond the
@@ -247,7 +252,11 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
   for (std::size_t k = 0; k < horizon_.size(); ++k) {
     const HorizonRidge& ridge = horizon_[k];
     const FacetRecord<D>& beyond = arena_[ridge.beyond];
-    if (beyond.visible || !(beyond.apex_distance > 0.0)) continue;
+    if (beyond.visible) continue;
+    // Below the beyond facet, exact convexity holds at the ridge only when the visible facet is
+    // truly visible; across an absorbed one (the apex within its thickness) it must be tested.
+    const FacetRecord<D>& seen = arena_[ridge.visible];
+    if (!(beyond.apex_distance > 0.0) && seen.apex_distance > seen.thickness) continue;
     // The beyond facet's vertex off the ridge: the one the visible facet lacks.
     const auto& own = arena_[ridge.visible].vertices;
     for (std::int32_t vertex : beyond.vertices) {

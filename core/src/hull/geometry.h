@@ -31,6 +31,9 @@ struct Plane {
   double min_height{0.0};
   /// Longest edge from the first point, for the normal's error estimate.
   double max_edge{0.0};
+  /// Set by refine_thin_plane (refined_plane.h): a bound on |normal - the exact unit normal|.
+  /// 0 when the QR normal stands, whose tilt Engine::thickness estimates from the two above.
+  double tilt{0.0};
 };
 
 /// The hyperplane through vertices[0..D-1] (the apex last), from a Householder QR of the d x (d-1)

@@ -109,7 +109,7 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
       corners[m] = point(chosen[c]);
       ++m;
     }
-    set_plane(facet, plane_through<D>(corners, interior_.data()));
+    set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_));
   }
   stats_.points_added = D + 1;
   stats_.hyperplanes_created = D + 1;

@@ -1,0 +1,116 @@
+// Findings fixed by refining thin facets' hyperplanes (core/src/hull/refined_plane.h, session 8).
+// Before it, a facet whose simplex was thin (longest edge over thinnest height above ~1e3) kept
+// its QR normal, tilted by about u * edge / height, and a thickness to match: up to 1e-7 s. Points
+// that far beyond the exact facet counted as coplanar, so the hull never took them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "corpus_file.h"
+#include "pqh/oracle.h"
+#include "pqh/quality.h"
+
+namespace pqh {
+namespace {
+
+// Found by lemmas and quality_diff (session 6's and 7's campaigns, and subnormal-scale-1 from
+// session 5; "below resolution" in corpus/open-findings/): 3-D and 4-D sets, s from 7e-307 to
+// 3e239, exact Q of 1.9e-9 s to 1.1e-8 s, every algorithm answering 0 with a bound of twice Q.
+// The hull of four files was a simplex with a facet whose exact offset was -5e-9 s, with points
+// 1.7e-8 to 3.8e-8 s beyond it inside its thickness; in the fifth (-2) every offset was right but
+// a thin facet's error bound (1e-7 s) put the lower end of the bracket below 0.
+TEST(RefinedPlaneRegression, ThinFacetHidesNoPoint) {
+  for (const char* file : {"corpus/lemmas/regression-thin-facet-hides-a-point.bin",
+                           "corpus/lemmas/regression-thin-facet-hides-a-point-2.bin",
+                           "corpus/lemmas/regression-thin-facet-hides-a-point-3.bin",
+                           "corpus/lemmas/regression-thin-facet-hides-a-point-4.bin",
+                           "corpus/quality_diff/regression-thin-facet-hides-a-point.bin"}) {
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_GT(exact.quality, 1e-9 * points.cwiseAbs().maxCoeff()) << file << ": the premise, Q beyond the 1e-9 s band";
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      EXPECT_TRUE(quality(points, algorithm).force_closure) << file << " " << to_string(algorithm);
+    }
+    expect_exact_and_certified(points, exact);
+  }
+}
+
+// Found by lemmas (a 60 s run, -seed=23002, session 7): the exact Q is -4.4e-16 and every answer
+// was 0, but verify()'s facet certificate put Q <= 3.4e-8, beyond its tolerance of 1.6e-8: the
+// thin facet the run ended on was that far from supporting the points.
+TEST(RefinedPlaneRegression, ZeroClaimFacetSupportsThePoints) {
+  const Points points = decoded("corpus/lemmas/regression-thin-facet-zero-claim.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_exact_and_certified(points, exact);
+}
+
+// Found by quality_diff (sessions 4 to 7: "hull-fold-8", "zero-claim-lost-vertex",
+// "nudged-grasp-lost-point" and "dent-rule-fold" in corpus/open-findings/), all 6-D: ridges
+// concave by up to 1.85 times check_hull()'s tolerance, points beyond a facet and in no outside
+// set (3.8 times the tolerance in the third file, far more in the second), and in the second
+// facets facing the wrong way; every answer was right. The thin facets' tilted planes misjudged
+// dents and visibility, which the dent rule (absorb_for_convexity) could only partly repair.
+TEST(RefinedPlaneRegression, ThinFacetsMakeNoFold) {
+  for (const std::string suffix : {"", "-2", "-3", "-4"}) {
+    expect_valid_hulls("corpus/quality_diff/regression-refined-plane-hull" + suffix + ".bin");
+  }
+}
+
+// Found by quality_diff (a 60 s run, -seed=24001, session 8, on the first version of the refined
+// planes): 20 points in 3-D, a cluster 3e-9 s across and one point at s = 1.8e10. Apex 16 absorbed
+// two needle facets it lay within 1e-16 of, and the new cluster facet {16, 2, 0} over one's ridge
+// left vertex 12 of the facet beyond 0.5 beyond it, at a check tolerance of 0.017: the dent rule
+// tested a ridge only when the apex lay above the facet beyond, which exact convexity excuses only
+// for a truly visible facet. Before the refinement the lost-vertex rule had set such apexes aside.
+TEST(RefinedPlaneRegression, DentAcrossAnAbsorbedFacetIsTested) {
+  expect_valid_hulls("corpus/quality_diff/regression-dent-across-absorbed-facet.bin");
+}
+
+// The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
+// the Lemma 1 switch on, as the lemmas fuzz target records it.
+class BallBound : public Observer {
+ public:
+  void on_lemma1_switch(const PartialHull& hull) override {
+    switched_ = true;
+    record(hull);
+  }
+  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
+    if (switched_) record(hull);
+  }
+  std::vector<double> bounds;
+
+ private:
+  void record(const PartialHull& hull) {
+    double smallest = INFINITY;
+    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
+    bounds.push_back(smallest);
+  }
+  bool switched_{false};
+};
+
+// Found by lemmas (session 6's campaign, "campaign6-ball-bound-decreases"; 4-D, 16 points): pqh's
+// inscribed-ball bound fell by more than the answer's error bound between two expansions, a thin
+// facet's offset being that far off.
+TEST(RefinedPlaneRegression, BallBoundNeverDecreases) {
+  const Points points = decoded("corpus/lemmas/regression-thin-facet-ball-bound.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+    BallBound watcher;
+    const Result result = quality(points, algorithm, {}, &watcher);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    ASSERT_FALSE(watcher.bounds.empty()) << to_string(algorithm) << ": the premise, a Lemma 1 switch";
+    for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
+      EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound) << to_string(algorithm) << " step " << i;
+    }
+  }
+  expect_exact_and_certified(points, exact);
+}
+
+}  // namespace
+}  // namespace pqh
