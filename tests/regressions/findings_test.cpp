@@ -169,9 +169,12 @@ TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
 // absorbing cannot repair it, now sets its apex aside (Engine::absorb_for_convexity), and
 // check_hull() measures a thin facet's tilt with the checked point's own lever. Both hulls are
 // now convex and every answer exact.
+// Since session 9 (refined thin facets are built, not absorbed) neither file sets an apex aside;
+// the set-aside is tested on regression-point-beyond-horizon-facet.bin, whose cones still dent.
 TEST(Regression, DentedConeSetsTheApexAside) {
-  for (const char* file : {"corpus/quality_diff/regression-pinched-horizon.bin",
-                           "corpus/quality_diff/regression-nudged-4x4-grasp.bin"}) {
+  for (const auto& [file, sets_aside] : {std::pair{"corpus/quality_diff/regression-pinched-horizon.bin", false},
+                                         std::pair{"corpus/quality_diff/regression-nudged-4x4-grasp.bin", false},
+                                         std::pair{"corpus/quality_diff/regression-point-beyond-horizon-facet.bin", true}}) {
     const Points points = decoded(file);
     ASSERT_EQ(points.rows(), 6) << file;
     const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -189,9 +192,10 @@ TEST(Regression, DentedConeSetsTheApexAside) {
       const oracle::Verdict verdict = oracle::verify(points, result);
       EXPECT_TRUE(verdict.ok) << name << "\n" << failures(verdict.findings);
       if (algorithm == Algorithm::pqh_fast) continue;  // its outside path builds no hull
-      EXPECT_FALSE(result.skipped_points.empty()) << name << ": the premise, an apex set aside";
       const HullCheck check = check_hull(points, result, options);
       EXPECT_TRUE(check.ok()) << name << "\n" << check.summary();
+      if (!sets_aside) continue;
+      EXPECT_FALSE(result.skipped_points.empty()) << name << ": the premise, an apex set aside";
       // The set-aside points do lie beyond the hull: a check not told about them reports them.
       bool skipped_reported = false;
       for (const HullIssue& issue : check_hull(points, result.hull, options, CheckHullOptions{}).failures) {
@@ -482,10 +486,11 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
 // through its coplanar cloud (hull/refit.h) and reported as a merged facet.
 // Since session 8 the first file needs no refit: the thick facet's plane is refined
 // (hull/refined_plane.h), its thickness falls to about eps, and the run takes the point beyond it.
-// The second still ends on a merged facet.
+// Since session 9 the second needs none either (a refined thin facet is built, not absorbed). The
+// refit's merged facet is tested by RefitEndsOnAMergedFacet below.
 TEST(Regression, ThickNearestFacetIsRefitted) {
   for (const auto& [file, merged] : {std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin", false},
-                                     std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", true}}) {
+                                     std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", false}}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
@@ -499,6 +504,20 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
     }
     expect_exact_and_certified(points, exact);
   }
+}
+
+// The refit's merged facet, on a file whose run still ends on one: 6-D, 24 points, s = 1.2e103
+// (see HullRegression.PointBeyondAFacetAcrossTheHorizonIsKept); the nearest facet has 17 vertices.
+TEST(Regression, RefitEndsOnAMergedFacet) {
+  const Points points = decoded("corpus/quality_diff/regression-point-beyond-horizon-facet.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_GT(result.nearest_facet.size(), 6U) << to_string(algorithm) << ": the premise, a merged facet";
+  }
+  expect_exact_and_certified(points, exact);
 }
 
 // The refit in the other cases it was found to fix, each a point 1e-8 to 1e-7 s beyond the

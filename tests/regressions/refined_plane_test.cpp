@@ -71,6 +71,29 @@ TEST(RefinedPlaneRegression, DentAcrossAnAbsorbedFacetIsTested) {
   expect_valid_hulls("corpus/held-out/quality_diff-regression-dent-across-absorbed-facet.bin");
 }
 
+// Found by lemmas (session 8's 30-minute campaign, -seed=25002, on the refined planes; 4-D, 16
+// points: a unit cube shifted by -0.375, nudged by about 1e-9, with near-duplicate vertices). The
+// exact Q is 2^-30 = 1.06e-9 s; sessions 6 and 7 answered it exactly, session 8 answered 0 with a
+// bound of twice Q. Apex 7 absorbed a facet lying 5.6e-16 above it, because the new facet over
+// their ridge was 1.5e-8 thin (the degenerate-facet rule); the refined new facets over the absorbed
+// facet's other ridges were then concave by 9.7e-8 at a thickness of 5e-14, and the apex was set
+// aside. A refined thin facet is now built, not absorbed.
+TEST(RefinedPlaneRegression, RefinedThinFacetIsBuilt) {
+  const Points points = decoded("corpus/lemmas/regression-refined-thin-facet-is-built.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_GT(exact.quality, 1e-9 * points.cwiseAbs().maxCoeff()) << "the premise, Q beyond the 1e-9 s band";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    Options options;
+    options.keep_hull = true;
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_TRUE(result.skipped_points.empty()) << to_string(algorithm) << " set a point aside";
+    EXPECT_TRUE(result.force_closure) << to_string(algorithm);
+  }
+  expect_exact_and_certified(points, exact);
+}
+
 // The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
 // the Lemma 1 switch on, as the lemmas fuzz target records it.
 class BallBound : public Observer {

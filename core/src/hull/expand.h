@@ -100,6 +100,14 @@ void Engine<D>::grow_visible(std::int32_t apex) {
 // cluster 3e-9 s across with one far point makes every facet of the needle-shaped hull thin, and
 // the first apex absorbed all four facets of the initial simplex
 // (corpus/quality_diff/regression-needle-no-horizon.bin).
+// Since the planes of thin facets are refined (refined_plane.h), the rule applies only to a facet
+// whose refinement failed: a refined normal is certified to within `tilt` whatever the facet's
+// aspect, so the facet is built and the dent rule below judges its convexity. Absorbing it anyway
+// coned over N from a point up to N's thickness below it, and thin new facets lever that depth into
+// real dents: a 4-D cube nudged by 1e-9 with near-duplicate points absorbed a facet 5.6e-16 above
+// its apex, the new facets 1.5e-8 thin over its ridges were concave by 9.7e-8, at a refined
+// thickness of 5e-14, and the apex was set aside: the answer became 0 against an exact Q of 2^-30
+// s (corpus/lemmas/regression-refined-thin-facet-is-built.bin).
 template <int D>
 bool Engine<D>::build_horizon(std::int32_t apex) {
   horizon_.clear();
@@ -137,7 +145,8 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
     }
     corners[D - 1] = point(apex);
     planes_.push_back(facet_plane<D>(corners, interior_.data(), refine_aspect_));
-    if (planes_.back().apex_height < degenerate) absorb(ridge.beyond);
+    // A refined plane (tilt > 0) has a certified normal however thin its simplex: it is built.
+    if (planes_.back().apex_height < degenerate && !(planes_.back().tilt > 0.0)) absorb(ridge.beyond);
   }
   if (absorbed) return true;
   // The cone's sub-ridges (each new facet's ridges through the apex), keyed on their other
