@@ -94,6 +94,44 @@ TEST(RefinedPlaneRegression, RefinedThinFacetIsBuilt) {
   expect_exact_and_certified(points, exact);
 }
 
+// Found by quality_diff (a 60 s run, -seed=26001, session 9): 8 points in 3-D, a cluster 0.8 wide
+// and one point 1.07e9 away, exact Q = 0.027 (inside 1e-9 s, so no decision is owed, but the
+// algorithms must agree). quickhull answered 0 with a bound of 8e7: the needle facet {7, 1, 2},
+// whose two cluster points lie nearly in line with the far one, kept its QR plane (thickness 0.13
+// s, offset error 0.04 s), since the refinement's conditioning gate (cond(R) d u < 1e-3) refused
+// the edges from the far vertex (cond 3.6e12); the partial hulls of pqh never built that facet.
+// The gate is 1e-2 now, with R^-1's error bounded to match.
+TEST(RefinedPlaneRegression, NeedleFacetIsRefined) {
+  const Points points = decoded("corpus/quality_diff/regression-needle-facet-refined.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_GT(exact.quality, 0.0) << "the premise, the origin inside";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_TRUE(result.force_closure) << to_string(algorithm);
+    EXPECT_LT(result.error_bound, 0.01 * exact.quality) << to_string(algorithm);
+  }
+  expect_exact_and_certified(points, exact);
+}
+
+// Two files that stayed open through session 8, fixed by that gate together with building refined
+// thin facets (RefinedThinFacetIsBuilt): with both, no apex of either is set aside.
+// - quality_diff (session 7's campaign, "campaign7-quickhull-off"; 5-D, 19 points, eight of them
+//   on the true nearest facet): quickhull set point 12 aside over dents of 6e-13 and answered
+//   0.0071900 against the exact 0.0071692 (bound 0.0019), 2e-5 off where DESIGN.md allows 1e-9 s.
+// - quality_diff (a 60 s run, -seed=24011, session 8, "session8-point-beyond-facet"; 6-D, 24
+//   points): every algorithm's hull had a vertex 7.04e-12 beyond a later facet, at a check
+//   tolerance of 6.73e-12 but inside the facet's QR thickness of 1.2e-11 (a rational check put the
+//   vertex exactly that far beyond the exact hyperplane: a real fold, not rounding).
+TEST(RefinedPlaneRegression, NoApexSetAsideOnCoplanarFacets) {
+  const Points points = decoded("corpus/quality_diff/regression-coplanar-apex-set-aside.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_exact_and_certified(points, exact);
+  expect_valid_hulls("corpus/quality_diff/regression-vertex-beyond-later-facet.bin");
+}
+
 // The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
 // the Lemma 1 switch on, as the lemmas fuzz target records it.
 class BallBound : public Observer {

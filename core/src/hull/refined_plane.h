@@ -124,8 +124,13 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   for (int k = 0; k < kColumns; ++k) {
     if (rr[k][k] == 0.0) return;
   }
-  // sigma_min(E) >= 1 / |R^-1|_F - |E - Q R|_2. R^-1 by back substitution; its own rounding is
-  // relative cond * u, kept below 1e-3 here (else no refinement), so 1.01 covers it.
+  // sigma_min(E) >= 1 / |R^-1|_F - |E - Q R|_2. R^-1 by back substitution; its forward error is
+  // relative (d - 1) u cond(R) at most (Higham, Accuracy and Stability, 8.3), so with cond(R) d u
+  // below 1e-2 (else no refinement) a factor 1 + 2 cond d u covers it. The gate had been 1e-3 with
+  // a factor 1.01: a 3-D needle facet from a point 1e9 away, over two cluster points nearly in line
+  // with it (cond 3.6e12 from the far vertex), kept its QR plane, a thickness of 0.13 s and an
+  // offset error of 0.04 s, and quickhull's bound grew to 0.075 s, leaving Q = 0.027 s at 0
+  // (corpus/quality_diff/regression-needle-facet-refined.bin).
   double inverse[kColumns][kColumns] = {};
   double inverse_norm2 = 0.0;
   for (int j = 0; j < kColumns; ++j) {
@@ -137,8 +142,9 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
     }
   }
   const double edge_norm = std::sqrt(edge_norm2);
-  const double inverse_norm = 1.01 * std::sqrt(inverse_norm2);
-  if (!(inverse_norm * edge_norm * D * kU < 1e-3)) return;
+  const double cond = std::sqrt(inverse_norm2) * edge_norm;
+  if (!(cond * D * kU < 1e-2)) return;
+  const double inverse_norm = (1.0 + 2.0 * cond * D * kU) * std::sqrt(inverse_norm2);
   const double qr_error = 8.0 * D * D * kU * edge_norm;
   const double sigma_low = 1.0 / inverse_norm - qr_error;
   if (!(sigma_low > 0.0)) return;
