@@ -6,6 +6,8 @@
 #include <CGAL/Triangulation.h>
 #include <CGAL/version.h>
 
+#include <cstdint>
+#include <cstring>
 #include <unordered_map>
 #include <vector>
 
@@ -18,13 +20,34 @@ namespace {
 using EpickKernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
 using Point = EpickKernel::Point_d;
 
+// The index's hash: of the coordinates at the address, not of the address. std::hash of a pointer
+// is the pointer, so the buckets, and how far each lookup walks its chain, changed with ASLR from
+// run to run; the fuzz targets' coverage then differed for the same input, and the gate's smoke
+// (-seed=1 -runs=200) went a different way each run. Equality stays the address's.
+struct CoordinateHash {
+  int d{0};
+  std::size_t operator()(const void* key) const {
+    const Point& point = *static_cast<const Point*>(key);
+    std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < d; ++k) {
+      const double value = point[k];
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &value, sizeof bits);
+      hash = (hash ^ bits) * 0xff51afd7ed558ccdULL;
+      hash ^= hash >> 32;
+    }
+    return static_cast<std::size_t>(hash);
+  }
+};
+
 // What the orientation test needs to turn CGAL's points back into input indices: CGAL passes
 // references to vertex points (stable: vertices live in a compact container), to the point being
 // inserted, and to the infinite vertex's point, which it sets to the point being inserted.
 struct IndexContext {
+  explicit IndexContext(int d, std::size_t buckets = 0) : index(buckets, CoordinateHash{d}) {}
   detail::FacetPlanes* planes{nullptr};
   detail::LiftedDeterminant* fallback{nullptr};
-  std::unordered_map<const void*, std::int32_t> index;
+  std::unordered_map<const void*, std::int32_t, CoordinateHash> index;
   const void* infinite_point{nullptr};
   std::int32_t current{-1};
   std::int64_t fallback_tests{0};
@@ -116,7 +139,7 @@ namespace detail {
 int fallback_orientation(const Points& simplex) {
   const int d = static_cast<int>(simplex.rows());
   LiftedDeterminant fallback(d);
-  IndexContext context;
+  IndexContext context(d);
   context.fallback = &fallback;
   const Traits traits(d, &context);
   std::vector<Point> points;
@@ -127,10 +150,9 @@ int fallback_orientation(const Points& simplex) {
 Hull triangulate(const Points& points, FacetPlanes& planes) {
   const int d = static_cast<int>(points.rows());
   LiftedDeterminant fallback(d);
-  IndexContext context;
+  IndexContext context(d, static_cast<std::size_t>(points.cols()) * 2);
   context.planes = &planes;
   context.fallback = &fallback;
-  context.index.reserve(static_cast<std::size_t>(points.cols()) * 2);
   Triangulation triangulation(d, Traits(d, &context));
   context.infinite_point = &triangulation.infinite_vertex()->point();
   Hull hull;
