@@ -200,6 +200,14 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.quality = -nearest.distance;
 #endif
       result.error_bound = nearest.error_bound;
+      // The hull's own certificate: nearest's hyperplane separates the origin from every point by
+      // run.separation, a lower end of the bracket that may beat Wolfe's. A cube nudged by 5e-9 s
+      // with the origin 1.24e-9 s outside a face: Wolfe's bracket was twice the distance wide, so
+      // the answer became 0 against the exact -2.4e-12 (s = 2e-3), where the face's hyperplane
+      // certifies the distance to 3e-14 s (corpus/lemmas/regression-separating-facet-bound.bin).
+      if (run.separation > 0.0 && run.separation <= nearest.distance) {
+        result.error_bound = std::min(result.error_bound, nearest.distance - run.separation);
+      }
       // Unless the min-norm point separates the origin from conv(P), the exact Q may be up to
       // outside_reach: the hull may lack set-aside points, and a thick facet may be up to its
       // thickness from supporting (9 points at 1.2e103 with features 1e-6 of that: 1e-7 s,

@@ -55,5 +55,28 @@ TEST(WolfeRegression, StallFarFromTheAnswerIsSharpened) {
   expect_sharp_wolfe(file, 1e-12, "the certificate had been 7.07e-7 wide");
 }
 
+// Found by lemmas (a 60 s run, -seed=26002, session 9): a 4-D cube of side 2^-9 nudged by about
+// 5e-9 s, the origin 1.24e-9 s outside one face (exact Q = -2.4e-12, s = 2e-3). Wolfe's bracket
+// was 4.85e-12 wide, twice the distance, so every algorithm answered 0 where DESIGN.md owes the
+// outside decision (|Q| > 1e-9 s). The face's hyperplane, with every point within 7e-16 s of it,
+// certifies the distance to about 3e-14 s; the outside case now takes that lower end when it beats
+// Wolfe's (quality.cpp, EngineOutput::separation).
+TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
+  const Points points = decoded("corpus/lemmas/regression-separating-facet-bound.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_LT(exact.quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise, a decision owed";
+  const MinNormResult wolfe = min_norm_point(points);
+  ASSERT_EQ(wolfe.status, Status::ok);
+  ASSERT_GT(wolfe.error_bound, wolfe.distance) << "the premise, Wolfe's bracket alone reaches 0";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_LT(result.quality, 0.0) << to_string(algorithm);
+    EXPECT_LT(result.error_bound, 0.1 * std::abs(exact.quality)) << to_string(algorithm);
+  }
+  expect_exact_and_certified(points, exact);
+}
+
 }  // namespace
 }  // namespace pqh

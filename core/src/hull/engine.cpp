@@ -167,6 +167,8 @@ EngineOutput Engine<D>::run() {
   if (output.ending == EngineOutput::Ending::outside) {
     const double nearest_reach = reach(nearest);
     output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + nearest_reach));
+    // Twice eps: the heights' rounding, and the unit normal's length within rounding of 1.
+    output.separation = unscale(-(arena_[nearest].offset + nearest_reach) - 2.0 * eps_);
     // A refitted plane that supports the points more tightly bounds Q from above more tightly.
     if (refit_nearest(nearest, nearest_reach, output)) {
       output.outside_reach = std::max(0.0, output.nearest.offset + unscale(eps_));

@@ -52,6 +52,10 @@ struct EngineOutput {
   /// lack set-aside points (Engine::skip_apex), and its thick facets may sit up to their thickness
   /// inside the true hull.
   double outside_reach{0.0};
+  /// outside: a certified lower bound on the distance from the origin to conv(P) from nearest's
+  /// hyperplane as computed: every input point lies within its reach of it, so the origin is at
+  /// least -(offset + reach) away, less the heights' rounding (<= 0 when it does not separate).
+  double separation{0.0};
   /// inside, when refit_nearest() replaced `nearest` by a merged facet (more than d vertices,
   /// the refitted hyperplane): the bound on |nearest.offset - exact Q|; 0 otherwise.
   double refit_bound{0.0};
