@@ -536,7 +536,7 @@ class Checker {
     // Any unit normal n gives Q <= max_j n.p_j, supporting or not (a ball of radius Q in conv(P)
     // reaches that far along n; outside, the nearest point z* has n.z* >= -|z*|): a facet whose
     // set-aside points lay 3.8e-7 s beyond it still bounded a zero claim at 1.2e103 (session 6,
-    // corpus/held-out/quality_diff-regression-refined-plane-hull-2.bin, whose hull is valid since session
+    // corpus/quality_diff/regression-refined-plane-hull-2.bin, whose hull is valid since session
     // 8; tested on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints).
     const ClaimPlane plane = claim_plane(false);
     if (!plane.valid) return;

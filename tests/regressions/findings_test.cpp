@@ -370,7 +370,7 @@ TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   // points is tested on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
-                           "corpus/held-out/quality_diff-regression-refined-plane-hull-2.bin"}) {
+                           "corpus/quality_diff/regression-refined-plane-hull-2.bin"}) {
     const Points points = decoded(file);
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;

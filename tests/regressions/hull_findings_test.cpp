@@ -71,7 +71,7 @@ TEST(HullRegression, CoplanarPointBeyondANeighbourIsRescued) {
 // (absorb_for_convexity), as exact QuickHull would find it visible.
 TEST(HullRegression, DentBeyondEpsAbsorbsAFacetTheApexLiesAbove) {
   for (const std::string suffix : {"", "-2", "-3", "-4", "-5", "-6", "-7", "-8", "-9"}) {
-    expect_valid_hulls("corpus/held-out/quality_diff-regression-dent" + suffix + ".bin");
+    expect_valid_hulls("corpus/quality_diff/regression-dent" + suffix + ".bin");
   }
 }
 

@@ -57,7 +57,7 @@ TEST(RefinedPlaneRegression, ZeroClaimFacetSupportsThePoints) {
 // dents and visibility, which the dent rule (absorb_for_convexity) could only partly repair.
 TEST(RefinedPlaneRegression, ThinFacetsMakeNoFold) {
   for (const std::string suffix : {"", "-2", "-3", "-4"}) {
-    expect_valid_hulls("corpus/held-out/quality_diff-regression-refined-plane-hull" + suffix + ".bin");
+    expect_valid_hulls("corpus/quality_diff/regression-refined-plane-hull" + suffix + ".bin");
   }
 }
 
@@ -68,7 +68,7 @@ TEST(RefinedPlaneRegression, ThinFacetsMakeNoFold) {
 // tested a ridge only when the apex lay above the facet beyond, which exact convexity excuses only
 // for a truly visible facet. Before the refinement the lost-vertex rule had set such apexes aside.
 TEST(RefinedPlaneRegression, DentAcrossAnAbsorbedFacetIsTested) {
-  expect_valid_hulls("corpus/held-out/quality_diff-regression-dent-across-absorbed-facet.bin");
+  expect_valid_hulls("corpus/quality_diff/regression-dent-across-absorbed-facet.bin");
 }
 
 // Found by lemmas (session 8's 30-minute campaign, -seed=25002, on the refined planes; 4-D, 16

@@ -210,14 +210,14 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // A horizon ridge of an absorbed facet is tested even when the apex lies below the facet beyond:
 // a 3-D cluster 3e-9 s across with a far point had the apex absorb two needle facets within 1e-16
 // of it, and the new cluster facet over one's ridge left the facet beyond's vertex 0.5 (3e-11 s)
-// beyond it, at a check tolerance of 0.017 (corpus/held-out/quality_diff-regression-dent-across-absorbed-facet.bin;
+// beyond it, at a check tolerance of 0.017 (corpus/quality_diff/regression-dent-across-absorbed-facet.bin;
 // before the planes of thin facets were refined, the lost-vertex rule set such apexes aside).
 //
 // Absorbing a facet the apex lies above is what exact QuickHull does (it is visible), so it is
 // done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
 // horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
 // apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
-// 3.6 times its tolerance in nine fuzzer findings, corpus/held-out/quality_diff-regression-dent*.bin).
+// 3.6 times its tolerance in nine fuzzer findings, corpus/quality_diff/regression-dent*.bin).
 // Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
 // points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
 // And when an absorption at eps leads to a set-aside apex anyway (a pinch, a dent beyond the
