@@ -205,7 +205,12 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       // with the origin 1.24e-9 s outside a face: Wolfe's bracket was twice the distance wide, so
       // the answer became 0 against the exact -2.4e-12 (s = 2e-3), where the face's hyperplane
       // certifies the distance to 3e-14 s (corpus/lemmas/regression-separating-facet-bound.bin).
-      if (run.separation > 0.0 && run.separation <= nearest.distance) {
+      // Only where DESIGN.md owes the decision: below it, 0 is within the contract, while a Wolfe
+      // witness 1.6e-13 s long can point so poorly that verify() cannot certify an outside claim
+      // from it (its plane 1.35 from supporting the points: lemmas -seed=26012,
+      // corpus/lemmas/regression-separation-below-the-band.bin).
+      if (run.separation > 0.0 && run.separation <= nearest.distance &&
+          nearest.distance > options.decision_band_factor * s) {
         result.error_bound = std::min(result.error_bound, nearest.distance - run.separation);
       }
       // Unless the min-norm point separates the origin from conv(P), the exact Q may be up to

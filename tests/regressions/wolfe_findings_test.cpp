@@ -78,5 +78,19 @@ TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
   expect_exact_and_certified(points, exact);
 }
 
+// Found by lemmas (a 60 s run, -seed=26012, session 9, on the first version of the test above,
+// which narrowed the bracket everywhere): 6 points in 3-D at s = 2, exact Q = -2.3e-13, inside
+// DESIGN.md's band. Narrowed, every algorithm claimed -3.3e-13 with Wolfe's witness, whose plane
+// lies 1.35 from supporting the points, and verify() failed the claim. The bracket is narrowed only
+// where a decision is owed (Options::decision_band_factor); here the answer stays 0.
+TEST(WolfeRegression, SeparationBelowTheBandKeepsZero) {
+  const Points points = decoded("corpus/lemmas/regression-separation-below-the-band.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_LT(exact.quality, 0.0) << "the premise, the origin outside";
+  ASSERT_GT(exact.quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise, within the band";
+  expect_exact_and_certified(points, exact);
+}
+
 }  // namespace
 }  // namespace pqh

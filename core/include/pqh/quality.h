@@ -46,11 +46,15 @@ struct Options {
   /// Keep the final (partial) hull's facets in Result::hull, for check_hull() and tests.
   bool keep_hull{false};
   /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
-  /// horizon ridge gets a normal tilted by up to ~u * s / height, so it is never built: the facet
-  /// beyond that ridge is absorbed into the visible set instead, which moves the hull inward by at
-  /// most the height (measured in error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt
-  /// (~u * s^2 / h) and absorption (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
+  /// horizon ridge gets a QR normal tilted by up to ~u * s / height; unless its plane is refined
+  /// (refine_thickness_factor), it is not built: the facet beyond that ridge is absorbed into the
+  /// visible set instead, which moves the hull inward by at most the height (measured in
+  /// error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt (~u * s^2 / h) and absorption
+  /// (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
   double degenerate_height_factor{1e-7};
+  /// DESIGN.md's band: a decision is owed when |Q| > decision_band_factor * s. Outside, the
+  /// nearest facet's separating hyperplane may narrow Wolfe's bracket only there (quality.cpp).
+  double decision_band_factor{1e-9};
   /// A facet whose QR normal would make it thicker than refine_thickness_factor * s (a thin
   /// simplex: the thickness grows with its aspect, longest edge over thinnest height) gets its
   /// hyperplane refined in double-double, with a certified tilt (core/src/hull/refined_plane.h),
