@@ -209,9 +209,13 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       // witness 1.6e-13 s long can point so poorly that verify() cannot certify an outside claim
       // from it (its plane 1.35 from supporting the points: lemmas -seed=26012,
       // corpus/lemmas/regression-separation-below-the-band.bin).
-      if (run.separation > 0.0 && run.separation <= nearest.distance &&
+      // And only when Wolfe's bracket leaves the sign open: at s ~ 1e-315 a narrowed bound of 0
+      // undercut the one-spacing error of the rescaled answer (lemmas, session 9's campaign:
+      // corpus/lemmas/regression-separation-subnormal.bin).
+      if (run.separation > 0.0 && run.separation <= nearest.distance && nearest.distance <= nearest.error_bound &&
           nearest.distance > options.decision_band_factor * s) {
         result.error_bound = std::min(result.error_bound, nearest.distance - run.separation);
+        if (result.error_bound < std::numeric_limits<double>::min()) result.error_bound += std::numeric_limits<double>::denorm_min();
       }
       // Unless the min-norm point separates the origin from conv(P), the exact Q may be up to
       // outside_reach: the hull may lack set-aside points, and a thick facet may be up to its

@@ -92,5 +92,20 @@ TEST(WolfeRegression, SeparationBelowTheBandKeepsZero) {
   expect_exact_and_certified(points, exact);
 }
 
+// Found by session 9's 30-minute campaign (lemmas, -seed=27002) on the narrowing's second version:
+// two 2-D sets at s ~ 1e-315, outside. The narrowed bound was 0, below the one subnormal spacing
+// by which the rescaled answer may differ from the exact one. The narrowing now applies only when
+// Wolfe's bracket leaves the sign open, and a bound below DBL_MIN keeps one spacing.
+TEST(WolfeRegression, SeparationKeepsTheSubnormalSpacing) {
+  for (const char* file : {"corpus/lemmas/regression-separation-subnormal.bin",
+                           "corpus/lemmas/regression-separation-subnormal-2.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_LT(points.cwiseAbs().maxCoeff(), 1e-300) << file << ": the premise, a subnormal scale";
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    expect_exact_and_certified(points, exact);
+  }
+}
+
 }  // namespace
 }  // namespace pqh
