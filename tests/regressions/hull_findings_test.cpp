@@ -91,5 +91,26 @@ TEST(HullRegression, DentRuleThatWouldSetAPointAsideFallsBack) {
   }
 }
 
+// Found by lemmas (session 9's campaign, -seed=27002; "campaign9-set-aside{,-2}" in
+// corpus/open-findings/): shifted 6-D cross-polytopes of 12 points, every coordinate k/12 - 1/12
+// rounded. The apex lay 1.1e-16 below, or exactly on, the facets beyond ridges whose new facets
+// were refined 1.2e-5 thin, and their certified planes showed dents of 1e-12 at a thickness of
+// 5e-14. No facet beyond lay above the apex, so two or three apexes were set aside: pqh answered
+// 0.0762 against the exact 0.0567 (bound 0.052), and every algorithm 0 against 0.0157 (bound
+// 0.031). Such a dent now absorbs a facet the apex lies within eps of (absorb_for_convexity).
+TEST(HullRegression, DentAbsorbsAFacetTheApexLiesWithinEpsOf) {
+  for (const std::string suffix : {"", "-2"}) {
+    const std::string file = "corpus/lemmas/regression-coplanar-dent" + suffix + ".bin";
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    ASSERT_GT(exact.quality, 1e-9 * points.cwiseAbs().maxCoeff()) << file << ": the premise, Q beyond the 1e-9 s band";
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      EXPECT_TRUE(quality(points, algorithm).skipped_points.empty()) << file << " " << to_string(algorithm);
+    }
+    expect_valid_hulls(file);
+  }
+}
+
 }  // namespace
 }  // namespace pqh

@@ -225,6 +225,15 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // alone (strict_dents_ false), as before the eps rule: on a shifted 6-D cross-polytope the eps
 // rule set a point aside and the answer became 0 with a bound of twice the exact Q 0.0088
 // (corpus/lemmas/regression-dent-sets-a-point-aside.bin).
+//
+// A dent beyond the thickness that no facet the apex lies above can repair is tried once more with
+// the facets the apex lies within eps of, above or below: the sign of such a height is rounding,
+// and the dent is the evidence that the apex sees the facet. Shifted 6-D cross-polytopes (every
+// coordinate k/12 - 1/12, rounded) put the apex 1.1e-16 below, or exactly on, the facets beyond
+// ridges whose new facets were refined 1.2e-5 thin; the certified planes showed dents of 1e-12 at a
+// thickness of 5e-14, and two or three apexes were set aside: pqh answered 0.0762 against the
+// exact 0.0567, and every algorithm 0 against 0.0157 (corpus/lemmas/regression-coplanar-dent*.bin).
+// The error bound does not rely on the absorbed facet: Engine::reach measures the hull that results.
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -233,6 +242,9 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
   };
   const auto absorb_above = [&](std::int32_t slot) {
     return arena_[slot].apex_distance > 0.0 && absorb(slot);
+  };
+  const auto absorb_coplanar = [&](std::int32_t slot) {
+    return !(std::fabs(arena_[slot].apex_distance) > eps_) && absorb(slot);
   };
   bool absorbed = false;
   for (const auto& [a, b] : pairs_) {
@@ -248,8 +260,12 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     const double height_b = height(plane_b, far_a);
     const bool beyond_thickness = height_a > thickness(plane_a) || height_b > thickness(plane_b);
     if (beyond_thickness || (strict_dents_ && (height_a > eps_ || height_b > eps_))) {
-      const bool first = absorb_above(ridge_a.beyond);
-      const bool second = absorb_above(ridge_b.beyond);
+      bool first = absorb_above(ridge_a.beyond);
+      bool second = absorb_above(ridge_b.beyond);
+      if (beyond_thickness && !(first || second)) {
+        first = absorb_coplanar(ridge_a.beyond);
+        second = absorb_coplanar(ridge_b.beyond);
+      }
       absorbed = absorbed || first || second;
       if (beyond_thickness) {
         dented_ = dented_ || !(first || second);
@@ -274,7 +290,7 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
       const double dent = height(planes_[k], vertex);
       const bool beyond_thickness = dent > thickness(planes_[k]);
       if (beyond_thickness || (strict_dents_ && dent > eps_)) {
-        const bool repaired = absorb_above(ridge.beyond);
+        const bool repaired = absorb_above(ridge.beyond) || (beyond_thickness && absorb_coplanar(ridge.beyond));
         absorbed = absorbed || repaired;
         if (beyond_thickness) {
           dented_ = dented_ || !repaired;
