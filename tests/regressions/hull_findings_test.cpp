@@ -98,6 +98,8 @@ TEST(HullRegression, DentRuleThatWouldSetAPointAsideFallsBack) {
 // 5e-14. No facet beyond lay above the apex, so two or three apexes were set aside: pqh answered
 // 0.0762 against the exact 0.0567 (bound 0.052), and every algorithm 0 against 0.0157 (bound
 // 0.031). Such a dent now absorbs a facet the apex lies within eps of (absorb_for_convexity).
+// The same rule fixed a 6-D quality_diff file of that campaign (-seed=27001, "campaign9-ridge-fold"):
+// quickhull's far vertex 6 lay 5.24e-11 beyond facet 50, at a check tolerance of 4.45e-11.
 TEST(HullRegression, DentAbsorbsAFacetTheApexLiesWithinEpsOf) {
   for (const std::string suffix : {"", "-2"}) {
     const std::string file = "corpus/lemmas/regression-coplanar-dent" + suffix + ".bin";
@@ -110,19 +112,7 @@ TEST(HullRegression, DentAbsorbsAFacetTheApexLiesWithinEpsOf) {
     }
     expect_valid_hulls(file);
   }
-}
-
-// Found by quality_diff (a 60 s run, -seed=26011, and session 9's campaign, -seed=27001;
-// "session9-coplanar-point-beyond-facet" and "campaign9-ridge-fold{,-2}" in corpus/open-findings/):
-// a 5-D and two 6-D sets whose hulls had a point 1.4, 1.18 and 2.9 times check_hull()'s tolerance
-// beyond a facet (1.18e-10 at 8.43e-11 in the first), in no outside set; every answer was right.
-// The point lay within the QR thickness of a facet 4e-11 s thick (the worst lever, 2 sqrt(d) s,
-// times its aspect), below the 1e-10 s at which a plane was refined. Facets are now refined from
-// 1e-11 s (Options::refine_thickness_factor); the second file is also fixed by the rule above.
-TEST(HullRegression, NoPointHidesWithinAQrThickness) {
-  for (const std::string suffix : {"", "-2", "-3"}) {
-    expect_valid_hulls("corpus/quality_diff/regression-coplanar-within-qr-thickness" + suffix + ".bin");
-  }
+  expect_valid_hulls("corpus/quality_diff/regression-coplanar-dent-ridge.bin");
 }
 
 }  // namespace

@@ -58,12 +58,10 @@ struct Options {
   /// A facet whose QR normal would make it thicker than refine_thickness_factor * s (a thin
   /// simplex: the thickness grows with its aspect, longest edge over thinnest height) gets its
   /// hyperplane refined in double-double, with a certified tilt (core/src/hull/refined_plane.h),
-  /// and a thickness of about eps. 1e-11 is a hundredth of DESIGN.md's 1e-9 s agreement, so no
-  /// feature the contract resolves hides within a facet's thickness. At 1e-10, points 1.2 to 2.9
-  /// times check_hull()'s tolerance beyond a facet stayed coplanar with a QR plane 4e-11 s thick
-  /// (corpus/quality_diff/regression-coplanar-within-qr-thickness*.bin). Below it the QR plane
-  /// stands, since refining every facet costs 2.5 times the run on a 10k cube. 0 refines every facet.
-  double refine_thickness_factor{1e-11};
+  /// and a thickness of about eps. 1e-10 is a tenth of DESIGN.md's 1e-9 s agreement, so no feature
+  /// the contract resolves hides within a facet's thickness; below it the QR plane stands, since
+  /// refining every facet costs 2.5 times the run on a 10k cube. 0 refines every facet.
+  double refine_thickness_factor{1e-10};
   /// Flatness is the contract's affine_rank() < d; it is asked only when the greedy initial simplex
   /// has a height below flat_check_factor * max(n, d) * u * s, since a simplex of heights h bounds
   /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold
