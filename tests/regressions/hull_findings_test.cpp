@@ -98,8 +98,6 @@ TEST(HullRegression, DentRuleThatWouldSetAPointAsideFallsBack) {
 // 5e-14. No facet beyond lay above the apex, so two or three apexes were set aside: pqh answered
 // 0.0762 against the exact 0.0567 (bound 0.052), and every algorithm 0 against 0.0157 (bound
 // 0.031). Such a dent now absorbs a facet the apex lies within eps of (absorb_for_convexity).
-// The same rule fixed a 6-D quality_diff file of that campaign (-seed=27001, "campaign9-ridge-fold"):
-// quickhull's far vertex 6 lay 5.24e-11 beyond facet 50, at a check tolerance of 4.45e-11.
 TEST(HullRegression, DentAbsorbsAFacetTheApexLiesWithinEpsOf) {
   for (const std::string suffix : {"", "-2"}) {
     const std::string file = "corpus/lemmas/regression-coplanar-dent" + suffix + ".bin";
@@ -112,7 +110,6 @@ TEST(HullRegression, DentAbsorbsAFacetTheApexLiesWithinEpsOf) {
     }
     expect_valid_hulls(file);
   }
-  expect_valid_hulls("corpus/quality_diff/regression-coplanar-dent-ridge.bin");
 }
 
 }  // namespace

@@ -157,20 +157,28 @@ class BallBound : public Observer {
 // Found by lemmas (session 6's campaign, "campaign6-ball-bound-decreases"; 4-D, 16 points): pqh's
 // inscribed-ball bound fell by more than the answer's error bound between two expansions, a thin
 // facet's offset being that far off.
+// Found by lemmas (a 60 s run, -seed=30012, session 10; 4-D, a nudged cube with a duplicate): on the
+// first version of the rule that absorbs a facet the apex lies within eps of (absorb_for_convexity),
+// an apex 4.2e-12 above two facets was coned over one it lay exactly on, and the bound fell by 1.9e-4
+// at an error bound of 1.7e-9. The rule now applies only to an apex beyond DESIGN.md's band.
 TEST(RefinedPlaneRegression, BallBoundNeverDecreases) {
-  const Points points = decoded("corpus/lemmas/regression-thin-facet-ball-bound.bin");
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
-    BallBound watcher;
-    const Result result = quality(points, algorithm, {}, &watcher);
-    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
-    ASSERT_FALSE(watcher.bounds.empty()) << to_string(algorithm) << ": the premise, a Lemma 1 switch";
-    for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
-      EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound) << to_string(algorithm) << " step " << i;
+  for (const char* file : {"corpus/lemmas/regression-thin-facet-ball-bound.bin",
+                           "corpus/lemmas/regression-coplanar-dent-below-the-band.bin"}) {
+    const Points points = decoded(file);
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    ASSERT_EQ(exact.status, Status::ok) << file;
+    for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+      BallBound watcher;
+      const Result result = quality(points, algorithm, {}, &watcher);
+      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm);
+      ASSERT_FALSE(watcher.bounds.empty()) << file << " " << to_string(algorithm) << ": the premise, a Lemma 1 switch";
+      for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
+        EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound)
+            << file << " " << to_string(algorithm) << " step " << i;
+      }
     }
+    expect_exact_and_certified(points, exact);
   }
-  expect_exact_and_certified(points, exact);
 }
 
 }  // namespace

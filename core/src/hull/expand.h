@@ -234,6 +234,11 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // thickness of 5e-14, and two or three apexes were set aside: pqh answered 0.0762 against the
 // exact 0.0567, and every algorithm 0 against 0.0157 (corpus/lemmas/regression-coplanar-dent*.bin).
 // The error bound does not rely on the absorbed facet: Engine::reach measures the hull that results.
+// Only an apex beyond DESIGN.md's band (decision_band_factor * s) above its facet is worth it: one
+// 4.2e-12 above two facets of a nudged 4-D cube, coned over one it lay exactly on, cut 1.9e-4 into
+// the partial hull, so its inscribed-ball bound fell that far (and the answer's bound grew from 5e-11
+// to 1.7e-9); set aside, such an apex costs less than the band (corpus/lemmas/regression-coplanar-
+// dent-below-the-band.bin).
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -243,8 +248,10 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
   const auto absorb_above = [&](std::int32_t slot) {
     return arena_[slot].apex_distance > 0.0 && absorb(slot);
   };
+  const double band = input_.options.decision_band_factor * input_.tolerances.scale;
   const auto absorb_coplanar = [&](std::int32_t slot) {
-    return !(std::fabs(arena_[slot].apex_distance) > eps_) && absorb(slot);
+    return arena_[visible_.front()].apex_distance > band && !(std::fabs(arena_[slot].apex_distance) > eps_) &&
+           absorb(slot);
   };
   bool absorbed = false;
   for (const auto& [a, b] : pairs_) {
