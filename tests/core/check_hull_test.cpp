@@ -124,6 +124,41 @@ TEST(CheckHull, FindsALemma2Violation) {
   EXPECT_TRUE(has(check_hull(f.points, wrong, f.options), HullFailure::lemma2_violation));
 }
 
+// A facet's tolerance takes its simplex's thinnest height, whatever order its vertices are
+// listed in. Facet ABC is 1e-9 thin at C (C lies 1e-9 off AB, 1e-3 from A). Listed from C, the
+// smallest |R_kk| of its edges is 1e-6, a thousand times the height, and the check used to allow
+// its vertices 1e-8 off its hyperplane in that order against 1e-5 in the others (session 10's
+// folds, tests/regressions/thin_height_test.cpp). 1e-2 off is a defect in every order.
+TEST(CheckHull, FacetToleranceIsTheSameInEveryVertexOrder) {
+  Points points(3, 4);
+  points << -0.5, 0.5, -0.499, 0.1,
+            -0.1, -0.1, -0.1 + 1e-9, 0.2,
+            -0.2, -0.2, -0.2, 0.8;
+  Options options;
+  options.keep_hull = true;
+  const Result result = quality(points, Algorithm::quickhull, options);
+  ASSERT_EQ(result.status, Status::ok) << result.message;
+  ASSERT_EQ(result.hull.size(), 4u);
+  std::size_t thin = 4;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::vector<std::int32_t>& vertices = result.hull[k].vertices;
+    if (std::find(vertices.begin(), vertices.end(), 3) == vertices.end()) thin = k;
+  }
+  ASSERT_LT(thin, 4u);
+  for (int shift = 0; shift < 3; ++shift) {
+    std::vector<Facet> hull = result.hull;
+    Facet& facet = hull[thin];
+    std::rotate(facet.vertices.begin(), facet.vertices.begin() + shift, facet.vertices.end());
+    std::rotate(facet.neighbours.begin(), facet.neighbours.begin() + shift, facet.neighbours.end());
+    const double offset = facet.offset;
+    EXPECT_TRUE(check_hull(points, hull, options).ok()) << "shift " << shift;
+    facet.offset = offset + 1e-7;
+    EXPECT_FALSE(has(check_hull(points, hull, options), HullFailure::vertex_off_hyperplane)) << "shift " << shift;
+    facet.offset = offset + 1e-2;
+    EXPECT_TRUE(has(check_hull(points, hull, options), HullFailure::vertex_off_hyperplane)) << "shift " << shift;
+  }
+}
+
 TEST(CheckHull, NamesEveryFailure) {
   EXPECT_EQ(to_string(HullFailure::non_convex_ridge), "non_convex_ridge");
   EXPECT_EQ(to_string(HullFailure::point_outside_facet), "point_outside_facet");

@@ -37,14 +37,36 @@ std::string number(double value) {
   return text.str();
 }
 
+// The thinnest height of a simplex, whatever the order of its vertices: with E = QR the edges
+// from vertex 0 (R invertible), vertex i's height over its opposite face is 1 / |row i of R^-1|
+// (the gradient of its barycentric coordinate), and vertex 0's is 1 / |the sum of those rows|.
+// 0 for a degenerate simplex. The smallest |R_kk| of one order is not it: |R_kk| is a vertex's
+// distance from the span of the edges before it, never less than its height over all the others,
+// and at the facets the campaign files of sessions 9 and 10 (below) flagged it was 1.05 to 9.2
+// times the thinnest height.
+double thinnest_height(const Eigen::HouseholderQR<Eigen::MatrixXd>& qr) {
+  const Eigen::Index m = qr.matrixQR().cols();
+  const Eigen::MatrixXd r = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+  for (Eigen::Index k = 0; k < m; ++k) {
+    if (!(std::abs(r(k, k)) > 0.0)) return 0.0;
+  }
+  const Eigen::MatrixXd inverse = r.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(m, m));
+  double gradient = inverse.colwise().sum().norm();
+  for (Eigen::Index i = 0; i < m; ++i) gradient = std::max(gradient, inverse.row(i).norm());
+  return gradient > 0.0 && std::isfinite(gradient) ? 1.0 / gradient : 0.0;
+}
+
 // A facet's own rounding: its normal tilts by about eps / h (h: the thinnest height of its vertex
-// simplex, the smallest |R_kk| of a QR of its edges), which moves a distance measured at a point q
-// by eps * |q - c| / h, c being the vertex centroid the hyperplane pivots on; its offset moves by
-// eps * L / h, L the vertices' distance from the origin's foot. Rounding-level non-convexity
-// between nearly coplanar, thin facets (a grasp's ellipse of k coplanar wrenches makes many) stays
-// within that, a real defect not. The lever is the point's own: a fixed L understated the far
-// vertex of a neighbour of a 1e-10-thin facet on a nudged 4 x 4 grasp (0.054 beyond at a tolerance
-// of 0.049 with lever L, corpus/quality_diff/regression-nudged-4x4-grasp.bin), whose answer is exact.
+// simplex), which moves a distance measured at a point q by eps * |q - c| / h, c being the vertex
+// centroid the hyperplane pivots on; its offset moves by eps * L / h, L the vertices' distance
+// from the origin's foot. Rounding-level non-convexity between nearly coplanar, thin facets (a
+// grasp's ellipse of k coplanar wrenches makes many) stays within that, a real defect not. The
+// lever is the point's own: a fixed L understated the far vertex of a neighbour of a 1e-10-thin
+// facet on a nudged 4 x 4 grasp (0.054 beyond at a tolerance of 0.049 with lever L,
+// corpus/quality_diff/regression-nudged-4x4-grasp.bin), whose answer is exact. The height is the
+// simplex's, not the smallest |R_kk| of the vertex order the facet lists, which overstates it:
+// eight files of sessions 9 and 10 (tests/regressions/thin_height_test.cpp) ended 1.003 to 3.1
+// times that tolerance beyond facets, within it with the true height.
 class FacetTolerance {
  public:
   FacetTolerance() = default;
@@ -60,9 +82,7 @@ class FacetTolerance {
       if (c > 0) edges.col(c - 1) = vertex - points.col(facet.vertices[0]);
     }
     centroid_ /= static_cast<double>(d);
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(edges);
-    double height = std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < d - 1; ++k) height = std::min(height, std::abs(qr.matrixQR()(k, k)));
+    const double height = thinnest_height(Eigen::HouseholderQR<Eigen::MatrixXd>(edges));
     inverse_height_ = height > 0.0 ? 1.0 / height : std::numeric_limits<double>::infinity();
   }
   /// For the offset and for points near the facet's vertices.
