@@ -27,7 +27,10 @@ struct Plane {
   double offset{0.0};
   /// Distance of the last point (the apex) from the affine hull of the other d - 1 (the ridge).
   double apex_height{0.0};
-  /// Smallest |R_kk| of the QR below: a lower estimate of the simplex's thinnest height.
+  /// Smallest |R_kk| of the QR below. Never less than the simplex's thinnest height, and it can be
+  /// more (|R_kk| is a vertex's distance from the span of the edges before it, not of all the
+  /// others; check_hull() takes the true height). Its uses here (thickness, refinement, offset
+  /// error) take it as the height.
   double min_height{0.0};
   /// Longest edge from the first point, for the normal's error estimate.
   double max_edge{0.0};
