@@ -75,6 +75,28 @@ TEST(HullRegression, DentBeyondEpsAbsorbsAFacetTheApexLiesAbove) {
   }
 }
 
+// Since session 11 check_hull() takes the facet simplex's true thinnest height, and at its
+// default tolerance (8 eps (1 + lever / h)) it no longer sees most of the folds above on session
+// 6's core: only dent-4 still fails there. At half that tolerance session 6's core (`0b7c451`
+// with today's check_hull.cpp) fails each of these five and today's passes them, each at a
+// quarter too, so the eps dent rule stays tested.
+TEST(HullRegression, DentRuleKeepsTheseHullsWithinHalfTheCheckTolerance) {
+  CheckHullOptions strict;
+  strict.tolerance_factor = 4.0;
+  for (const std::string suffix : {"-2", "-4", "-6", "-7", "-9"}) {
+    const std::string file = "corpus/quality_diff/regression-dent" + suffix + ".bin";
+    const Points points = decoded(file);
+    Options options;
+    options.keep_hull = true;
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm, options);
+      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm);
+      const HullCheck check = check_hull(points, result, options, strict);
+      EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
+    }
+  }
+}
+
 // Found by session 7's campaign (lemmas, -seed=22002), on the first version of the eps dent rule:
 // a shifted 6-D cross-polytope (s = 0.58) and a 4-D set. An absorption at eps led to a set-aside
 // apex, the hull lacked that point, and the answer became 0 with a bound of twice the exact Q
