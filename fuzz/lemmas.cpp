@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "codec.h"
 #include "differential.h"
@@ -55,7 +56,11 @@ class LemmaWatcher : public Observer {
           if (height < depth) depth = height, deepest = v;
         }
       }
-      const int inner = deepest < 0 ? 0 : exact_side(points_, facet, points_.col(deepest));
+      int inner = deepest < 0 ? 0 : exact_side(points_, facet, points_.col(deepest));
+      // No vertex measurably below (heights at subnormal scale underflow to 0: a 2-D set at
+      // s = 8.5e-313, corpus/lemmas/regression-lemma1-subnormal-inner-reference.bin, whose origin
+      // is exactly inside): the side most vertices take exactly.
+      if (inner == 0) inner = majority_side(facets, facet);
       const int origin_side = exact_side(points_, facet, origin);
       if (inner == 0 || origin_side != inner) {
         fuzz::finding("lemmas", "Lemma 1 switch with the origin not strictly inside the partial hull (facet offset " +
@@ -73,6 +78,19 @@ class LemmaWatcher : public Observer {
   std::vector<double> bounds;
 
  private:
+  int majority_side(const std::vector<Facet>& facets, const Facet& facet) const {
+    std::vector<bool> seen(static_cast<std::size_t>(points_.cols()), false);
+    int balance = 0;
+    for (const Facet& other : facets) {
+      for (std::int32_t v : other.vertices) {
+        if (seen[static_cast<std::size_t>(v)]) continue;
+        seen[static_cast<std::size_t>(v)] = true;
+        balance += exact_side(points_, facet, points_.col(v));
+      }
+    }
+    return (balance > 0) - (balance < 0);
+  }
+
   void record(const std::vector<Facet>& facets) {
     double smallest = INFINITY;
     for (const Facet& facet : facets) smallest = std::min(smallest, facet.offset);
