@@ -51,20 +51,25 @@ inline void expect_exact_and_certified(const Points& points, const oracle::Exact
   }
 }
 
+// Every hull-building algorithm's hull passes check_hull() with `check`.
+inline void expect_hulls_pass(const std::string& file, const Points& points, const CheckHullOptions& check = {}) {
+  Options options;
+  options.keep_hull = true;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
+    const HullCheck outcome = check_hull(points, result, options, check);
+    EXPECT_TRUE(outcome.ok()) << file << " " << to_string(algorithm) << ": " << outcome.summary();
+  }
+}
+
 // Every hull-building algorithm's hull passes check_hull(), and every algorithm is exact and
 // certified.
 inline void expect_valid_hulls(const std::string& file) {
   const Points points = decoded(file);
   const oracle::ExactResult exact = oracle::exact_quality(points);
   ASSERT_EQ(exact.status, Status::ok) << file;
-  Options options;
-  options.keep_hull = true;
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm, options);
-    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm) << ": " << result.message;
-    const HullCheck check = check_hull(points, result, options);
-    EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
-  }
+  expect_hulls_pass(file, points);
   expect_exact_and_certified(points, exact);
 }
 

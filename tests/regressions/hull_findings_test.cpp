@@ -85,15 +85,7 @@ TEST(HullRegression, DentRuleKeepsTheseHullsWithinHalfTheCheckTolerance) {
   strict.tolerance_factor = 4.0;
   for (const std::string suffix : {"-2", "-4", "-6", "-7", "-9"}) {
     const std::string file = "corpus/quality_diff/regression-dent" + suffix + ".bin";
-    const Points points = decoded(file);
-    Options options;
-    options.keep_hull = true;
-    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-      const Result result = quality(points, algorithm, options);
-      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm);
-      const HullCheck check = check_hull(points, result, options, strict);
-      EXPECT_TRUE(check.ok()) << file << " " << to_string(algorithm) << ": " << check.summary();
-    }
+    expect_hulls_pass(file, decoded(file), strict);
   }
 }
 

@@ -46,10 +46,8 @@ std::string number(double value) {
 // times the thinnest height.
 double thinnest_height(const Eigen::HouseholderQR<Eigen::MatrixXd>& qr) {
   const Eigen::Index m = qr.matrixQR().cols();
-  const Eigen::MatrixXd r = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
-  for (Eigen::Index k = 0; k < m; ++k) {
-    if (!(std::abs(r(k, k)) > 0.0)) return 0.0;
-  }
+  const auto r = qr.matrixQR().topRows(m);
+  if (!(r.diagonal().cwiseAbs().minCoeff() > 0.0)) return 0.0;
   const Eigen::MatrixXd inverse = r.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(m, m));
   double gradient = inverse.colwise().sum().norm();
   for (Eigen::Index i = 0; i < m; ++i) gradient = std::max(gradient, inverse.row(i).norm());
