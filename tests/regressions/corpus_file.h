@@ -1,9 +1,10 @@
 #pragma once
 // What the regression tests share: a corpus file's points, the oracle's findings as text, the
-// check that every algorithm is exact and certified on a set, that every hull is valid, and that
-// Wolfe's certificate is sharp.
+// check that every algorithm is exact and certified on a set, that every hull is valid, that the
+// partial hull's inscribed-ball bound never falls, and that Wolfe's certificate is sharp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -18,6 +19,28 @@
 #include "pqh/quality.h"
 
 namespace pqh {
+
+// The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
+// the Lemma 1 switch on, as the lemmas fuzz target records it.
+class BallBound : public Observer {
+ public:
+  void on_lemma1_switch(const PartialHull& hull) override {
+    switched_ = true;
+    record(hull);
+  }
+  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
+    if (switched_) record(hull);
+  }
+  std::vector<double> bounds;
+
+ private:
+  void record(const PartialHull& hull) {
+    double smallest = INFINITY;
+    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
+    bounds.push_back(smallest);
+  }
+  bool switched_{false};
+};
 
 inline std::string read_file(const std::string& relative) {
   std::ifstream in(std::string(PQH_SOURCE_DIR) + "/" + relative, std::ios::binary);
@@ -70,6 +93,25 @@ inline void expect_valid_hulls(const std::string& file) {
   const oracle::ExactResult exact = oracle::exact_quality(points);
   ASSERT_EQ(exact.status, Status::ok) << file;
   expect_hulls_pass(file, points);
+  expect_exact_and_certified(points, exact);
+}
+
+// From the Lemma 1 switch on, the partial hull's inscribed-ball bound never falls by more than the
+// answer's error bound in pqh and pqh-heap, and every algorithm is exact and certified.
+inline void expect_ball_bound_never_decreases(const std::string& file) {
+  const Points points = decoded(file);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok) << file;
+  for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
+    BallBound watcher;
+    const Result result = quality(points, algorithm, {}, &watcher);
+    ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm);
+    ASSERT_FALSE(watcher.bounds.empty()) << file << " " << to_string(algorithm) << ": the premise, a Lemma 1 switch";
+    for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
+      EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound)
+          << file << " " << to_string(algorithm) << " step " << i;
+    }
+  }
   expect_exact_and_certified(points, exact);
 }
 

@@ -132,28 +132,6 @@ TEST(RefinedPlaneRegression, NoApexSetAsideOnCoplanarFacets) {
   expect_valid_hulls("corpus/quality_diff/regression-vertex-beyond-later-facet.bin");
 }
 
-// The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
-// the Lemma 1 switch on, as the lemmas fuzz target records it.
-class BallBound : public Observer {
- public:
-  void on_lemma1_switch(const PartialHull& hull) override {
-    switched_ = true;
-    record(hull);
-  }
-  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
-    if (switched_) record(hull);
-  }
-  std::vector<double> bounds;
-
- private:
-  void record(const PartialHull& hull) {
-    double smallest = INFINITY;
-    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
-    bounds.push_back(smallest);
-  }
-  bool switched_{false};
-};
-
 // Found by lemmas (session 6's campaign, "campaign6-ball-bound-decreases"; 4-D, 16 points): pqh's
 // inscribed-ball bound fell by more than the answer's error bound between two expansions, a thin
 // facet's offset being that far off.
@@ -164,20 +142,7 @@ class BallBound : public Observer {
 TEST(RefinedPlaneRegression, BallBoundNeverDecreases) {
   for (const char* file : {"corpus/lemmas/regression-thin-facet-ball-bound.bin",
                            "corpus/lemmas/regression-coplanar-dent-below-the-band.bin"}) {
-    const Points points = decoded(file);
-    const oracle::ExactResult exact = oracle::exact_quality(points);
-    ASSERT_EQ(exact.status, Status::ok) << file;
-    for (const Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
-      BallBound watcher;
-      const Result result = quality(points, algorithm, {}, &watcher);
-      ASSERT_EQ(result.status, Status::ok) << file << " " << to_string(algorithm);
-      ASSERT_FALSE(watcher.bounds.empty()) << file << " " << to_string(algorithm) << ": the premise, a Lemma 1 switch";
-      for (std::size_t i = 1; i < watcher.bounds.size(); ++i) {
-        EXPECT_GE(watcher.bounds[i], watcher.bounds[i - 1] - result.error_bound)
-            << file << " " << to_string(algorithm) << " step " << i;
-      }
-    }
-    expect_exact_and_certified(points, exact);
+    expect_ball_bound_never_decreases(file);
   }
 }
 

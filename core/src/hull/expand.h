@@ -239,6 +239,28 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // the partial hull, so its inscribed-ball bound fell that far (and the answer's bound grew from 5e-11
 // to 1.7e-9); set aside, such an apex costs less than the band (corpus/lemmas/regression-coplanar-
 // dent-below-the-band.bin).
+//
+// A horizon ridge's dent test is skipped only when the apex lies below the beyond facet by more
+// than eps and the visible facet is truly visible: exact convexity holds there. Height exactly 0.0
+// is not below. A nudged 4-D cube put an apex 1.34e-10 above three facets and at 0.0 over a
+// fourth; the nearly degenerate new facet over that one's ridge left its far vertex 1.13e-3 beyond
+// it, and pqh's inscribed-ball bound fell by 1.88e-4 (corpus/lemmas/regression-apex-on-the-beyond-
+// facet*.bin). Tested, that dent finds no facet to absorb, and the apex, below the band, is set aside.
+//
+// Rounding can also fold a cone two ridges away, where no test next to a ridge sees it. In a sheet
+// of facets within 5e-12 of an apex 3.2e-12 above its facet, a new facet ended with a vertex two
+// ridges away 3.77e-11 beyond it, twice its thickness, while every ridge was convex within its
+// thickness (corpus/quality_diff/regression-fold-two-ridges-away*.bin). So a new facet whose ridge
+// the apex sees within thickness (the visible facet absorbed, or the apex within the beyond facet's
+// thickness) is also tested two ridges away, across flat sub-ridges only. Those vertices are the
+// ridge vertices of its mates' mates and the far vertex beyond each mate. A mate counts when its far
+// vertex lies within the facet's thickness of the facet's hyperplane: only there can the rounding
+// of neighbouring facets add up, while a sharper sub-ridge puts the far side well below. That
+// restriction is a judgement, not a proof. It keeps the cost on 4 x 32 bar grasps at 2.2% more
+// distance tests (quickhull, pqh grasp seeds 1 to 12). The test over every horizon vertex, for
+// every such facet, took 10.8 times the tests and about twice the time on fig6's grasp #27. A dent
+// found so is repaired like one next to a ridge: the facet beyond is absorbed when the apex lies
+// above it, or within eps of it from beyond the band; otherwise the apex is set aside.
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -253,7 +275,19 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     return arena_[visible_.front()].apex_distance > band && !(std::fabs(arena_[slot].apex_distance) > eps_) &&
            absorb(slot);
   };
+  // The beyond facet's vertex off a horizon ridge (-1 once that facet is absorbed).
+  const auto off_ridge = [&](const HorizonRidge& ridge) -> std::int32_t {
+    const FacetRecord<D>& beyond = arena_[ridge.beyond];
+    if (beyond.visible) return -1;
+    for (int j = 0; j < D; ++j) {
+      if (beyond.neighbours[static_cast<std::size_t>(j)] == ridge.visible) return beyond.vertices[static_cast<std::size_t>(j)];
+    }
+    return -1;
+  };
   bool absorbed = false;
+  // mates_[D k + j]: the new facet across k's sub-ridge without visible.vertices[j], when that
+  // one's far vertex lies within k's thickness of k's hyperplane (a flat sub-ridge); else -1.
+  mates_.assign(horizon_.size() * D, -1);
   for (const auto& [a, b] : pairs_) {
     const HorizonRidge& ridge_a = horizon_[static_cast<std::size_t>(a.facet)];
     const HorizonRidge& ridge_b = horizon_[static_cast<std::size_t>(b.facet)];
@@ -266,6 +300,8 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     const double height_a = height(plane_a, far_b);
     const double height_b = height(plane_b, far_a);
     const bool beyond_thickness = height_a > thickness(plane_a) || height_b > thickness(plane_b);
+    if (height_a > -thickness(plane_a)) mates_[static_cast<std::size_t>(a.facet) * D + static_cast<std::size_t>(a.slot)] = b.facet;
+    if (height_b > -thickness(plane_b)) mates_[static_cast<std::size_t>(b.facet) * D + static_cast<std::size_t>(b.slot)] = a.facet;
     if (beyond_thickness || (strict_dents_ && (height_a > eps_ || height_b > eps_))) {
       bool first = absorb_above(ridge_a.beyond);
       bool second = absorb_above(ridge_b.beyond);
@@ -288,7 +324,7 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     // Below the beyond facet, exact convexity holds at the ridge only when the visible facet is
     // truly visible; across an absorbed one (the apex within its thickness) it must be tested.
     const FacetRecord<D>& seen = arena_[ridge.visible];
-    if (!(beyond.apex_distance > 0.0) && seen.apex_distance > seen.thickness) continue;
+    if (beyond.apex_distance < -eps_ && seen.apex_distance > seen.thickness) continue;
     // The beyond facet's vertex off the ridge: the one the visible facet lacks.
     const auto& own = arena_[ridge.visible].vertices;
     for (std::int32_t vertex : beyond.vertices) {
@@ -306,6 +342,46 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
         }
       }
       break;
+    }
+  }
+  // Two ridges away (see the comment above). After an absorption the horizon is built again first.
+  if (absorbed) return true;
+  for (std::size_t k = 0; k < horizon_.size(); ++k) {
+    const HorizonRidge& ridge = horizon_[k];
+    const FacetRecord<D>& seen = arena_[ridge.visible];
+    const FacetRecord<D>& beyond = arena_[ridge.beyond];
+    if (beyond.visible || (seen.apex_distance > seen.thickness && beyond.apex_distance < -beyond.thickness)) continue;
+    // Each vertex once: the new facet's own are marked first.
+    if (++near_stamp_ == 0) std::fill(near_mark_.begin(), near_mark_.end(), 0u), near_stamp_ = 1;
+    if (near_mark_.empty()) near_mark_.assign(static_cast<std::size_t>(n_), 0u);
+    for (int j = 0; j < D; ++j) {
+      if (j != ridge.slot) near_mark_[static_cast<std::size_t>(seen.vertices[static_cast<std::size_t>(j)])] = near_stamp_;
+    }
+    const double limit = thickness(planes_[k]);
+    const auto dents = [&](std::int32_t vertex) {
+      if (vertex < 0 || near_mark_[static_cast<std::size_t>(vertex)] == near_stamp_) return false;
+      near_mark_[static_cast<std::size_t>(vertex)] = near_stamp_;
+      ++stats_.distance_tests;
+      return height(planes_[k], vertex) > limit;
+    };
+    bool dent = false;
+    for (int i = 0; i < D && !dent; ++i) {
+      const std::int32_t mate = mates_[k * D + static_cast<std::size_t>(i)];
+      if (mate < 0) continue;
+      dent = dents(off_ridge(horizon_[static_cast<std::size_t>(mate)]));
+      for (int j = 0; j < D && !dent; ++j) {
+        const std::int32_t next = mates_[static_cast<std::size_t>(mate) * D + static_cast<std::size_t>(j)];
+        if (next < 0) continue;
+        const HorizonRidge& far = horizon_[static_cast<std::size_t>(next)];
+        for (int m = 0; m < D && !dent; ++m) {
+          if (m != far.slot) dent = dents(arena_[far.visible].vertices[static_cast<std::size_t>(m)]);
+        }
+      }
+    }
+    if (dent) {
+      const bool repaired = absorb_above(ridge.beyond) || absorb_coplanar(ridge.beyond);
+      absorbed = absorbed || repaired;
+      dented_ = dented_ || !repaired;
     }
   }
   return absorbed;
