@@ -257,7 +257,8 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 // vertex lies within the facet's thickness of the facet's hyperplane: only there can the rounding
 // of neighbouring facets add up, while a sharper sub-ridge puts the far side well below. That
 // restriction is a judgement, not a proof. It keeps the cost on 4 x 32 bar grasps at 2.2% more
-// distance tests (quickhull, pqh grasp seeds 1 to 12). The test over every horizon vertex, for
+// distance tests (quickhull, pqh grasp seeds 1 to 12; 3.3% with the skip rule above), and there
+// it finds no dent (the runs create as many hyperplanes). The test over every horizon vertex, for
 // every such facet, took 10.8 times the tests and about twice the time on fig6's grasp #27. A dent
 // found so is repaired like one next to a ridge: the facet beyond is absorbed when the apex lies
 // above it, or within eps of it from beyond the band; otherwise the apex is set aside.
