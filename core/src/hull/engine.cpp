@@ -161,7 +161,12 @@ EngineOutput Engine<D>::run() {
     const double nearest_shortfall = shortfall(nearest);
     output.nearest_reach = unscale(nearest_reach);
     output.nearest_shortfall = unscale(nearest_shortfall);
-    refit_nearest(nearest, nearest_reach, output);
+    // quality()'s bracket for this facet: when it leaves the sign open and the facet lies beyond
+    // the band, its plane cannot certify the answer 0, and a plane fitted nearer may.
+    const double bracket = std::max(nearest_reach + eps_ + nearest_error(nearest), nearest_shortfall);
+    const double band = input_.options.decision_band_factor * input_.tolerances.scale;
+    const bool open = arena_[nearest].offset <= bracket && arena_[nearest].offset > band;
+    refit_nearest(nearest, nearest_reach, output, open);
   }
   output.skipped = skipped_;
   if (output.ending == EngineOutput::Ending::outside) {

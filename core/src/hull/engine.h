@@ -120,7 +120,8 @@ class Engine final : public PartialHull {
   /// computed only where its cheap bound could go below the minimum so far.
   [[nodiscard]] double lowest_offset(std::int32_t skip, double start) const;
   // refit.h
-  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output);
+  /// `open`: also when the facet supports the points, because its bracket leaves the sign open.
+  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open = false);
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {

@@ -22,6 +22,11 @@
 //   offset - nearest_error.
 // The best n' is kept when it supports the points more tightly than the facet's own plane can;
 // both brackets are honest, and the refit's lower end is never below the facet's.
+// An inside facet that supports the points is refitted too when its bracket leaves the sign open
+// and it lies beyond the band (`open`): the answer is then 0, and its plane cannot certify that.
+// Eleven points of a unit cube with a cluster at s = 2.7e154 ended on a needle facet 1.34e-9 s
+// from the origin, with a bound of 2.8 s, against the exact Q of 7.3e-172; the cloud then takes
+// every point within the facet's offset too (corpus/lemmas/regression-zero-claim-open-bracket.bin).
 
 #include <algorithm>
 #include <cmath>
@@ -50,15 +55,15 @@ double Engine<D>::lowest_offset(std::int32_t skip, double start) const {
 }
 
 template <int D>
-bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output) {
+bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open) {
   using Column = Eigen::Matrix<double, D, 1>;
   const auto at = [this](std::int32_t index) { return Eigen::Map<const Column>(point(index)); };
   const FacetRecord<D>& facet = arena_[nearest];
-  if (!(nearest_reach > eps_)) return false;  // the facet supports the points within rounding
+  if (!(nearest_reach > eps_) && !open) return false;  // the facet supports the points within rounding
   // Algorithm 1 as printed (verify_lemma2 false) may stop on a facet with points far beyond it;
   // that study mode keeps its literal answer.
   if (!input_.options.verify_lemma2) return false;
-  const double width = std::max({facet.thickness, nearest_reach, nearest_error(nearest)});
+  const double width = std::max({facet.thickness, nearest_reach, nearest_error(nearest), open ? facet.offset : 0.0});
   std::vector<std::int32_t> cloud;
   for (std::int32_t index = 0; index < n_; ++index) {
     if (distance(facet, index) >= -width) cloud.push_back(index);

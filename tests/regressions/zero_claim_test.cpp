@@ -1,0 +1,37 @@
+// Findings where an answer of 0 was right but its certificate could not show it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "corpus_file.h"
+
+namespace pqh {
+namespace {
+
+// Found by lemmas (session 12's 30-minute campaign, -seed=36002; 4-D, 24 points: eleven of a unit
+// cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across). The exact Q is 7.3e-172, 0
+// within 1e-9 s. The run ended inside on a needle facet 1.34e-9 s from the origin that supported
+// the points, with a bound of 2.8 s, and answered 0; but that facet's plane put Q <= 1.34e-9 s,
+// beyond verify()'s tolerance. A nearest facet whose bracket leaves the sign open, beyond the
+// band, is now refitted (hull/refit.h), and the merged facet's plane supports the points within
+// rounding of the origin.
+TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
+  const Points points = decoded("corpus/lemmas/regression-zero-claim-open-bracket.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_LT(std::abs(exact.quality), 1e-9 * s) << "the premise: Q is 0 within the tolerance";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_EQ(result.quality, 0.0) << to_string(algorithm);
+    EXPECT_GT(result.nearest_facet.size(), 4u) << to_string(algorithm) << ": a merged facet";
+    double highest = -INFINITY;
+    for (Eigen::Index j = 0; j < points.cols(); ++j) highest = std::max(highest, result.nearest_normal.dot(points.col(j)));
+    EXPECT_LT(highest, 1e-9 * s) << to_string(algorithm);
+  }
+  expect_exact_and_certified(points, exact);
+}
+
+}  // namespace
+}  // namespace pqh
