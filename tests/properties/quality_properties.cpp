@@ -10,6 +10,7 @@
 
 #include <Eigen/QR>
 
+#include "../ball_bound.h"
 #include "generators.h"
 #include "pqh/oracle.h"
 #include "pqh/quality.h"
@@ -109,28 +110,12 @@ RC_GTEST_PROP(Quality, AlgorithmsAgree, ()) {
   }
 }
 
-// The inscribed-ball bound of the partial hull: once the origin is inside (Lemma 1), the smallest
-// facet offset of the partial hull never decreases as PQH expands, and never exceeds the final Q.
-class LowerBoundRecorder : public Observer {
- public:
-  void on_lemma1_switch(const PartialHull& hull) override { record(hull); }
-  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
-    if (!bounds.empty()) record(hull);
-  }
-  std::vector<double> bounds;
-
- private:
-  void record(const PartialHull& hull) {
-    double smallest = INFINITY;
-    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
-    bounds.push_back(smallest);
-  }
-};
-
+// Once the origin is inside (Lemma 1), the partial hull's inscribed-ball bound (BallBound) never
+// decreases as PQH expands, and never exceeds the final Q.
 RC_GTEST_PROP(Quality, PqhLowerBoundIsMonotone, ()) {
   const Points points = *small_point_set();
   for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap}) {
-    LowerBoundRecorder recorder;
+    BallBound recorder;
     const Result result = quality(points, algorithm, {}, &recorder);
     RC_ASSERT(result.status == Status::ok || result.status == Status::not_full_dimensional);
     for (std::size_t i = 1; i < recorder.bounds.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../ball_bound.h"
 #include "codec.h"
 #include "pqh/check_hull.h"
 #include "pqh/min_norm.h"
@@ -19,28 +20,6 @@
 #include "pqh/quality.h"
 
 namespace pqh {
-
-// The partial hull's inscribed-ball bound (its smallest facet offset) after each expansion from
-// the Lemma 1 switch on, as the lemmas fuzz target records it.
-class BallBound : public Observer {
- public:
-  void on_lemma1_switch(const PartialHull& hull) override {
-    switched_ = true;
-    record(hull);
-  }
-  void on_expand(const PartialHull& hull, const Facet&, std::int32_t) override {
-    if (switched_) record(hull);
-  }
-  std::vector<double> bounds;
-
- private:
-  void record(const PartialHull& hull) {
-    double smallest = INFINITY;
-    for (const Facet& facet : hull.facets()) smallest = std::min(smallest, facet.offset);
-    bounds.push_back(smallest);
-  }
-  bool switched_{false};
-};
 
 inline std::string read_file(const std::string& relative) {
   std::ifstream in(std::string(PQH_SOURCE_DIR) + "/" + relative, std::ios::binary);
