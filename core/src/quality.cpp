@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "flat.h"
@@ -37,18 +38,28 @@ void take_witness(const MinNormResult& nearest, Result& result) {
 // flat's hyperplane (nearest_normal, nearest_offset: every point lies near it, so the exact Q is at
 // most that slab's half-width, even when the exact points are full-dimensional) and the min-norm
 // witness (the exact distance is at most its length).
-void flat_result(const Points& points, double flat_thickness, Result& result) {
+// A set the engine found too thin to orient (flat_width > 0, EngineOutput::flat_width) may be full
+// rank for affine_rank(): its points lie within flat_width of a hyperplane, which the bound adds.
+void flat_result(const Points& points, double flat_thickness, double flat_width, Result& result) {
   const int rank = affine_rank(points);
   const MinNormResult nearest = min_norm_point(points);
   result.status = Status::not_full_dimensional;
   result.message = "the points span an affine flat of rank " + std::to_string(rank) + " < d = " +
                    std::to_string(points.rows());
+  if (flat_width > 0.0) {
+    char width[32];
+    std::snprintf(width, sizeof width, "%.3g", flat_width);
+    result.message = "the points lie within " + std::string(width) +
+                     " of a hyperplane, too thin to orient a hull (affine rank " + std::to_string(rank) +
+                     ", d = " + std::to_string(points.rows()) + ")";
+  }
   if (nearest.status != Status::ok) {
     result.status = nearest.status;
     result.message = "min-norm point of a flat set: " + nearest.message;
     return;
   }
-  result.error_bound = nearest.error_bound + flat_thickness;
+  // (The greedy height carries a few roundings of s; flat_thickness, at least eps, covers them.)
+  result.error_bound = nearest.error_bound + flat_thickness + flat_width;
   result.quality = nearest.distance <= result.error_bound ? 0.0 : -nearest.distance;
   take_witness(nearest, result);
   const FlatPlane flat = least_spread_plane(points);
@@ -119,7 +130,7 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
 #endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
-        flat_result(points, flat_thickness, result);
+        flat_result(points, flat_thickness, 0.0, result);
         return finish();
       }
       result.quality = -decided.distance;
@@ -153,7 +164,7 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.message = run.message;
       return finish();
     case Ending::flat:
-      flat_result(points, flat_thickness, result);
+      flat_result(points, flat_thickness, run.flat_width, result);
       return finish();
     case Ending::inside:
       // Above: every point lies within nearest_reach of the Lemma 2 facet's hyperplane (measured,

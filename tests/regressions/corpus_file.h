@@ -40,9 +40,10 @@ inline std::string failures(const std::vector<oracle::Finding>& findings) {
 }
 
 // Every algorithm agrees with the exact oracle (DESIGN.md's rule) and passes verify().
-inline void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact) {
+inline void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact,
+                                       const Options& options = {}) {
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
-    const Result result = quality(points, algorithm);
+    const Result result = quality(points, algorithm, options);
     ASSERT_EQ(result.status == Status::ok || result.status == Status::not_full_dimensional, true)
         << to_string(algorithm) << ": " << result.message;
     EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
@@ -54,8 +55,9 @@ inline void expect_exact_and_certified(const Points& points, const oracle::Exact
 }
 
 // Every hull-building algorithm's hull passes check_hull() with `check`.
-inline void expect_hulls_pass(const std::string& file, const Points& points, const CheckHullOptions& check = {}) {
-  Options options;
+inline void expect_hulls_pass(const std::string& file, const Points& points, const CheckHullOptions& check = {},
+                              const Options& base = {}) {
+  Options options = base;
   options.keep_hull = true;
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
     const Result result = quality(points, algorithm, options);

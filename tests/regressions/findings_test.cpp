@@ -260,12 +260,25 @@ TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
 // Every facet of such a needle-shaped hull is thin next to degenerate_height (1e-7 s), so the
 // first expansion absorbed all the facets of the initial simplex, found no horizon and returned
 // numerical_failure. Absorption now always leaves one facet outside the visible region.
+// The subnormal set lies within 9.9e-323 (14 eps) of the plane y = 0, so since session 13 it
+// ends as a flat set's by default (Options::orientation_factor: the simplex's inradius is 3.5 eps);
+// the absorption repair it once needed is checked with that rule off.
 TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
-  for (const char* file : {"corpus/quality_diff/regression-needle-no-horizon.bin",
-                           "corpus/quality_diff/regression-subnormal-no-horizon.bin"}) {
-    ASSERT_EQ(decoded(file).rows(), 3) << file;
-    expect_valid_hulls(file);
-  }
+  const char* needle = "corpus/quality_diff/regression-needle-no-horizon.bin";
+  ASSERT_EQ(decoded(needle).rows(), 3);
+  expect_valid_hulls(needle);
+
+  const char* subnormal = "corpus/quality_diff/regression-subnormal-no-horizon.bin";
+  const Points points = decoded(subnormal);
+  ASSERT_EQ(points.rows(), 3);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  EXPECT_EQ(quality(points, Algorithm::quickhull).status, Status::not_full_dimensional) << "too thin to orient";
+  expect_exact_and_certified(points, exact);
+  Options engine_only;
+  engine_only.orientation_factor = 0.0;
+  expect_hulls_pass(subnormal, points, {}, engine_only);
+  expect_exact_and_certified(points, exact, engine_only);
 }
 
 // Found by quality_diff and lemmas (60 s runs, -seeds 16001, 16011 and 16012, session 4):

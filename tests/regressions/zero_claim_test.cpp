@@ -15,14 +15,21 @@ namespace {
 // beyond verify()'s tolerance. A nearest facet whose bracket leaves the sign open, beyond the
 // band, is now refitted (hull/refit.h), and the merged facet's plane supports the points within
 // rounding of the origin.
+// Since session 13 the set ends as a flat set's by default: every point lies within 3.5e-14 s
+// (1.25 eps) of a hyperplane, too thin to orient (Options::orientation_factor). The refit is
+// checked with that rule off; no other corpus file reaches it.
 TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
   const Points points = decoded("corpus/lemmas/regression-zero-claim-open-bracket.bin");
   const double s = points.cwiseAbs().maxCoeff();
   const oracle::ExactResult exact = oracle::exact_quality(points);
   ASSERT_EQ(exact.status, Status::ok);
   ASSERT_LT(std::abs(exact.quality), 1e-9 * s) << "the premise: Q is 0 within the tolerance";
+  EXPECT_EQ(quality(points, Algorithm::pqh).status, Status::not_full_dimensional) << "too thin to orient";
+  expect_exact_and_certified(points, exact);
+  Options engine_only;
+  engine_only.orientation_factor = 0.0;
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm);
+    const Result result = quality(points, algorithm, engine_only);
     ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
     EXPECT_EQ(result.quality, 0.0) << to_string(algorithm);
     EXPECT_GT(result.nearest_facet.size(), 4u) << to_string(algorithm) << ": a merged facet";
@@ -30,7 +37,7 @@ TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
     for (Eigen::Index j = 0; j < points.cols(); ++j) highest = std::max(highest, result.nearest_normal.dot(points.col(j)));
     EXPECT_LT(highest, 1e-9 * s) << to_string(algorithm);
   }
-  expect_exact_and_certified(points, exact);
+  expect_exact_and_certified(points, exact, engine_only);
 }
 
 }  // namespace

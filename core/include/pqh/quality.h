@@ -67,6 +67,15 @@ struct Options {
   /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold
   /// is 16 * max(n, d) * u * s: 1e6 leaves a margin far beyond that factor.
   double flat_check_factor{1e6};
+  /// Every facet the run makes is oriented by the initial simplex's centroid, which in exact
+  /// arithmetic lies at least the simplex's inradius r (its thinnest height over d + 1) inside
+  /// every later hull. When r <= orientation_factor * eps those signs are rounding, since a
+  /// facet's hyperplane carries about eps (its thickness) at the centroid: the run then ends as a
+  /// flat set's (the min-norm point), provided the points lie in a slab that thin too: every point
+  /// within (d + 1) * orientation_factor * eps of a hyperplane (the greedy simplex's least height),
+  /// which the error bound then adds. Such a set has |Q| of that order, far inside the band. 0
+  /// turns the rule off.
+  double orientation_factor{4.0};
   /// Before stopping on Lemma 2, test the remaining outside points against the nearest facet: a
   /// QuickHull outside set holds each point once, so an empty one does not prove the facet final
   /// (Algorithm 1 as printed stops early on `rbox 1000 D6 t1`). false reproduces the paper's

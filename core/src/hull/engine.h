@@ -39,6 +39,10 @@ struct EngineOutput {
   Status status{Status::ok};
   std::string message;
   int simplex_rank{0};       ///< flat: the rank the initial simplex reached
+  /// flat: every point lies within this of a hyperplane (the greedy simplex's smallest height),
+  /// when the run ended because the simplex was too thin to orient (Options::orientation_factor);
+  /// 0 when affine_rank() or a height within eps ended it.
+  double flat_width{0.0};
   Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
   double nearest_error{0.0};  ///< bound on the rounding in nearest.offset (tilt of its normal)
   /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
