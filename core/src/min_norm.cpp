@@ -189,11 +189,29 @@ void probe_opposed_points(const Points& q, Corral& corral) {
   std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tries), order.end(),
                     [&dots](std::int32_t a, std::int32_t b) { return dots(a) < dots(b); });
   const Corral original = corral;
+  // A point that makes the corral affinely dependent replaces each member in turn instead: a
+  // cluster pair 2.3e-13 s apart and a point 500 s away on (within 1e-19 s of) their line left
+  // {pair, point} rank-deficient, while the exact min-norm point lies on the edge from one of the
+  // pair to the far point, at a weight of 2.3e-13; the pair's own direction certified nothing
+  // (corpus/lemmas/regression-wolfe-far-point*.bin).
+  std::vector<Corral> probes;
+  std::vector<double> v;
   for (std::size_t t = 0; t < tries; ++t) {
     Corral probe = original;
     probe.indices.push_back(order[t]);
     probe.weights.push_back(0.0);
-    std::vector<double> v;
+    if (affine_minimizer(q, probe, v)) {
+      probes.push_back(std::move(probe));
+      continue;
+    }
+    for (std::size_t drop = 0; drop + 1 < probe.indices.size(); ++drop) {
+      Corral replaced = probe;
+      replaced.indices.erase(replaced.indices.begin() + static_cast<std::ptrdiff_t>(drop));
+      replaced.weights.erase(replaced.weights.begin() + static_cast<std::ptrdiff_t>(drop));
+      probes.push_back(std::move(replaced));
+    }
+  }
+  for (Corral& probe : probes) {
     if (!affine_minimizer(q, probe, v)) continue;
     probe.weights = v;
     update_point(q, probe);  // the affine minimiser y, perhaps outside conv(P)

@@ -60,7 +60,10 @@ TEST(WolfeRegression, StallFarFromTheAnswerIsSharpened) {
 // was 4.85e-12 wide, twice the distance, so every algorithm answered 0 where DESIGN.md owes the
 // outside decision (|Q| > 1e-9 s). The face's hyperplane, with every point within 7e-16 s of it,
 // certifies the distance to about 3e-14 s; the outside case now takes that lower end when it beats
-// Wolfe's (quality.cpp, EngineOutput::separation).
+// Wolfe's (quality.cpp, EngineOutput::separation). Since session 13 Wolfe's own bracket is sharp
+// here too: a probe that makes the corral dependent replaces a member (DependentProbeReplacesA-
+// CorralMember below), so this file no longer needs the separation, and no corpus file reaches it
+// (3 lemmas files did before). The test keeps the outcome.
 TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
   const Points points = decoded("corpus/lemmas/regression-separating-facet-bound.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -68,7 +71,7 @@ TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
   ASSERT_LT(exact.quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise, a decision owed";
   const MinNormResult wolfe = min_norm_point(points);
   ASSERT_EQ(wolfe.status, Status::ok);
-  ASSERT_GT(wolfe.error_bound, wolfe.distance) << "the premise, Wolfe's bracket alone reaches 0";
+  EXPECT_LT(wolfe.error_bound, 1e-3 * wolfe.distance) << "Wolfe's bracket had reached 0 (4.85e-12 wide)";
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     const Result result = quality(points, algorithm);
     ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
@@ -104,6 +107,23 @@ TEST(WolfeRegression, SeparationKeepsTheSubnormalSpacing) {
     const oracle::ExactResult exact = oracle::exact_quality(points);
     ASSERT_EQ(exact.status, Status::ok) << file;
     expect_exact_and_certified(points, exact);
+  }
+}
+
+// Found by lemmas (session 12's second campaign, -seed=37002): 3-D, 5 or 6 points at s = 512 or
+// 496. Four lie within 1.2e-10 of each other at 2.36e-4 from the origin, and one or two about 500
+// away, nearly orthogonal to that direction. Wolfe's point was right to 1e-16, on a cluster pair,
+// but the far point had to join the corral with a weight of 2.3e-13, and the pair plus that
+// point is affinely dependent in floating point (the far point within 1e-19 s of the pair's
+// line): the step, the sharpening and the probes all failed, the bracket held 0, and the answer
+// was 0 against the exact -2.36e-4 (4.6e-7 s). A probe point that makes the corral dependent now
+// replaces each member in turn (probe_opposed_points); the edge to the far point certifies.
+TEST(WolfeRegression, DependentProbeReplacesACorralMember) {
+  for (const char* file : {"corpus/lemmas/regression-wolfe-far-point.bin", "corpus/lemmas/regression-wolfe-far-point-2.bin",
+                           "corpus/lemmas/regression-wolfe-far-point-3.bin"}) {
+    expect_sharp_wolfe(file, 1e-12, "the certificate had been 4.6e-7 s wide");
+    const Points points = decoded(file);
+    EXPECT_NEAR(min_norm_point(points).distance, 2.3623988518605e-4, 1e-15) << file;
   }
 }
 
