@@ -35,5 +35,16 @@ TEST(HullRegression, ConeIsTestedTwoRidgesAway) {
   }
 }
 
+// Found by quality_diff (session 12's second campaign, "campaign12-point-beyond-facet", 6-D, 20
+// points, s = 1.106): quickhull's last apex, point 18, saw three needle facets, and the search for
+// visible facets stopped at three it lay 2.9e-12 above within their thickness (4.2e-12 to 1.1e-11).
+// Beyond them lay facets it was above by more than their thickness, never reached: the final hull
+// had 18, a vertex, 3.04e-12 beyond facet 15 (thickness 1e-12, check tolerance 1.6e-12) and above
+// 35 more facets (exactly too). A facet the apex lies above beyond eps now bridges the search to a
+// facet across it that the apex sees beyond thickness (Engine::bridges, expand.h).
+TEST(HullRegression, CoplanarFacetBridgesToVisibleOnes) {
+  expect_valid_hulls("corpus/quality_diff/regression-coplanar-facet-bridges-visible.bin");
+}
+
 }  // namespace
 }  // namespace pqh

@@ -97,6 +97,8 @@ class Engine final : public PartialHull {
   // expand.h
   bool expand(std::int32_t facet, EngineOutput& output);
   void grow_visible(std::int32_t apex);
+  /// A facet the apex lies above within its thickness, across which it sees a facet beyond thickness.
+  bool bridges(std::int32_t slot, std::int32_t apex);
   bool build_horizon(std::int32_t apex);
   bool pair_by_hash();
   template <typename Absorb>

@@ -75,10 +75,36 @@ void Engine<D>::grow_visible(std::int32_t apex) {
       if (neighbour.mark == stamp_) continue;
       neighbour.mark = stamp_;
       neighbour.apex_distance = distance(neighbour, apex);
-      neighbour.visible = neighbour.apex_distance > neighbour.thickness;
+      neighbour.visible = neighbour.apex_distance > neighbour.thickness || bridges(next, apex);
       if (neighbour.visible) visible_.push_back(next);
     }
   }
+}
+
+// The rule for a coplanar facet between visible ones: a facet the apex lies above, but within its
+// thickness, is not visible by itself, yet a facet across one of its other ridges may be, by more
+// than that one's thickness, and the search above reaches it only through the coplanar facet.
+// Exactly, the facets an apex lies above are connected; the thickness can cut them apart, and the
+// cone then leaves the apex beyond facets the search never reached. A 6-D set (20 points,
+// s = 1.106) whose last apex 18 saw three needle facets stopped at three facets it lay 2.9e-12
+// above, at thicknesses of 4.2e-12 to 1.1e-11; behind one lay a refined facet it was 9.9e-12 above
+// (thickness 5e-14), and 36 facets of the final hull had it above them (exactly as in doubles),
+// one by 3.04e-12 at a thickness of 1e-12 and a check tolerance of 1.6e-12
+// (corpus/quality_diff/regression-coplanar-facet-bridges-visible.bin). So such a facet is made
+// visible (absorbed) when the apex lies above it by more than eps, where the sign is not rounding
+// and exact QuickHull sees it too, and beyond a facet across one of its other ridges (not yet
+// tested this expansion) by more than that facet's thickness; the search then goes on through it.
+template <int D>
+bool Engine<D>::bridges(std::int32_t slot, std::int32_t apex) {
+  const FacetRecord<D>& facet = arena_[slot];
+  if (!(facet.apex_distance > eps_)) return false;
+  if (static_cast<std::int64_t>(visible_.size()) + 1 >= arena_.live_count()) return false;
+  for (int i = 0; i < D; ++i) {
+    const FacetRecord<D>& far = arena_[facet.neighbours[static_cast<std::size_t>(i)]];
+    if (far.mark == stamp_) continue;
+    if (distance(far, apex) > far.thickness) return true;
+  }
+  return false;
 }
 
 // Collects the horizon ridges and the hyperplane of each new facet. Returns true when it absorbed
