@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <string>
 
 #include <Eigen/QR>
 
@@ -136,6 +138,33 @@ RC_GTEST_PROP(Quality, SignsAgreeWithTheExactOracle, ()) {
     if (std::abs(exact.quality) > tolerance) RC_ASSERT(result.force_closure == (exact.sign > 0));
     RC_ASSERT(std::abs(result.quality - exact.quality) <= tolerance);
   }
+}
+
+// Slabs of width 1e-16 to 1e-9 (one coordinate squashed, then a random rotation), around the
+// threshold where a run ends as a flat set's because its simplex is too thin to orient
+// (Options::orientation_factor): every algorithm agrees with the exact oracle, within its own
+// error bound and DESIGN.md's rule, on either side of the threshold.
+RC_GTEST_PROP(Quality, ThinSlabsAgreeWithTheExactOracle, ()) {
+  Points points = *small_point_set();
+  const auto d = points.rows();
+  const int exponent = *rc::gen::inRange(-53, -29);
+  points.row(d - 1) *= std::ldexp(1.0, exponent);
+  Eigen::MatrixXd gaussian(d, d);
+  for (Eigen::Index i = 0; i < gaussian.size(); ++i) gaussian.data()[i] = *rc::gen::inRange(-1000, 1001) / 1000.0 + 1e-3;
+  const Eigen::MatrixXd rotation = Eigen::HouseholderQR<Eigen::MatrixXd>(gaussian).householderQ();
+  points = rotation * points;
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  RC_ASSERT(exact.status == Status::ok || exact.status == Status::not_full_dimensional);
+  const double tolerance = agreement_tolerance(points);
+  bool too_thin = false;
+  for (Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = run(points, algorithm);
+    too_thin = too_thin || result.message.find("too thin to orient") != std::string::npos;
+    if (std::abs(exact.quality) > tolerance) RC_ASSERT(result.force_closure == (exact.sign > 0));
+    RC_ASSERT(std::abs(result.quality - exact.quality) <= tolerance);
+    RC_ASSERT(std::abs(result.quality - exact.quality) <= result.error_bound + std::numeric_limits<double>::denorm_min());
+  }
+  RC_CLASSIFY(too_thin, "ended as too thin to orient");
 }
 
 }  // namespace
