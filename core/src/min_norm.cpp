@@ -194,14 +194,19 @@ void probe_opposed_points(const Points& q, Corral& corral) {
   // {pair, point} rank-deficient, while the exact min-norm point lies on the edge from one of the
   // pair to the far point, at a weight of 2.3e-13; the pair's own direction certified nothing
   // (corpus/lemmas/regression-wolfe-far-point*.bin).
+  // Each probe holds its affine weights once solved (the dependent ones' replacements are solved
+  // in the second loop), so no corral is solved twice.
   std::vector<Corral> probes;
+  std::vector<bool> solved;
   std::vector<double> v;
   for (std::size_t t = 0; t < tries; ++t) {
     Corral probe = original;
     probe.indices.push_back(order[t]);
     probe.weights.push_back(0.0);
     if (affine_minimizer(q, probe, v)) {
+      probe.weights = v;
       probes.push_back(std::move(probe));
+      solved.push_back(true);
       continue;
     }
     for (std::size_t drop = 0; drop + 1 < probe.indices.size(); ++drop) {
@@ -209,13 +214,17 @@ void probe_opposed_points(const Points& q, Corral& corral) {
       replaced.indices.erase(replaced.indices.begin() + static_cast<std::ptrdiff_t>(drop));
       replaced.weights.erase(replaced.weights.begin() + static_cast<std::ptrdiff_t>(drop));
       probes.push_back(std::move(replaced));
+      solved.push_back(false);
     }
   }
-  for (Corral& probe : probes) {
-    if (!affine_minimizer(q, probe, v)) continue;
-    probe.weights = v;
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    Corral& probe = probes[p];
+    if (!solved[p]) {
+      if (!affine_minimizer(q, probe, v)) continue;
+      probe.weights = v;
+    }
     update_point(q, probe);  // the affine minimiser y, perhaps outside conv(P)
-    if (std::all_of(v.begin(), v.end(), [](double w) { return w >= 0.0; })) {
+    if (std::all_of(probe.weights.begin(), probe.weights.end(), [](double w) { return w >= 0.0; })) {
       // y is in conv(P): it becomes the result (witness and distance) when its certificate is narrower.
       scan(q, probe);
       if (probe.kkt_bound < corral.kkt_bound) {
