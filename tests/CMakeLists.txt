@@ -29,6 +29,8 @@ function(pqh_add_tests_in folder)
 endfunction()
 
 pqh_add_tests_in(core LIBS pqh_core pqh_qhull_peer)
+# White-box: the hull engine's own headers (header-only geometry).
+target_include_directories(core_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
 if(TARGET pqh_fuzz_support)
   pqh_add_tests_in(fuzz LIBS pqh_fuzz_support)

@@ -19,6 +19,7 @@ struct FacetRecord {
   /// Points within this distance count as coplanar: eps widened by the facet's own normal tilt.
   double thickness{0.0};
   double min_height{0.0};  ///< the thinnest height of its vertex simplex (Plane::min_height)
+  double tilt{0.0};        ///< Plane::tilt: a refined normal's certified tilt, else 0
   std::array<std::int32_t, D> vertices{};
   /// neighbours[i] shares the ridge opposite vertices[i].
   std::array<std::int32_t, D> neighbours{};

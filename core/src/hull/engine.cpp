@@ -34,8 +34,8 @@ Engine<D>::Engine(const EngineInput& input)
                      lever_factor_) {}
 
 // A facet's thickness. A backward-stable QR leaves the normal tilted by about eps * l / (s * h)
-// (l: its longest edge, h: its thinnest height), which moves the distance of a point at lever
-// L <= 2 sqrt(d) s by eps * 2 sqrt(d) * l / h. The case that forced it: bar grasp 52 of
+// (l: its longest edge, h: its thinnest height, here Plane::qr_height), which moves the distance
+// of a point at lever L <= 2 sqrt(d) s by eps * 2 sqrt(d) * l / h. The case that forced it: bar grasp 52 of
 // tests/core/hull_policies_test.cpp (sample_grasp(bar, 4, 8, 0.5, 52)), where three contacts on one
 // face put 24 wrenches in one hyperplane; a triangle of it 1e4 times thinner than long tilted enough
 // (1e-9) to put a coplanar wrench "beyond" it by more than eps, and its expansion from that point
@@ -46,8 +46,8 @@ Engine<D>::Engine(const EngineInput& input)
 template <int D>
 double Engine<D>::thickness(const Plane<D>& plane) const {
   if (plane.tilt > 0.0) return eps_ + lever_factor_ * input_.tolerances.scale * plane.tilt;
-  return plane.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.min_height)
-                                : std::numeric_limits<double>::infinity();
+  return plane.qr_height > 0.0 ? eps_ * (1.0 + lever_factor_ * plane.max_edge / plane.qr_height)
+                               : std::numeric_limits<double>::infinity();
 }
 
 template <int D>
@@ -56,6 +56,7 @@ void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
   facet.offset = plane.offset;
   facet.thickness = thickness(plane);
   facet.min_height = plane.min_height;
+  facet.tilt = plane.tilt;
 }
 
 template <int D>
@@ -169,6 +170,20 @@ EngineOutput Engine<D>::run() {
     refit_nearest(nearest, nearest_reach, output, open);
   }
   output.skipped = skipped_;
+  // An outside ending on a facet whose negative offset is rounding, while every facet's floor
+  // certifies the origin inside: the inside bracket of the refitted facet. A 4-D cube nudged by
+  // 1e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) 1.4e-14 s on
+  // the wrong side, and answered 0 against the exact 6.8e-9 s, force closure owed
+  // (corpus/lemmas/regression-sliver-outside-ending.bin).
+  if (output.ending == EngineOutput::Ending::outside && interior_certain_ &&
+      lowest_offset(-1, std::numeric_limits<double>::infinity()) > eps_) {
+    const double nearest_reach = reach(nearest);
+    if (refit_nearest(nearest, nearest_reach, output, false, true)) {
+      output.ending = EngineOutput::Ending::inside;
+      output.nearest_reach = unscale(nearest_reach);
+      output.nearest_shortfall = output.refit_bound;
+    }
+  }
   if (output.ending == EngineOutput::Ending::outside) {
     const double nearest_reach = reach(nearest);
     output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + nearest_reach));
@@ -438,23 +453,22 @@ std::vector<Facet> Engine<D>::facets() const {
 // thinnest height of the facet's simplex, from the same QR). The hyperplane still passes through
 // its vertices, so the tilt moves the origin's offset by tilt * |vertex - foot|, where the foot
 // (offset * normal) is the origin's projection and |vertex - foot|^2 = |vertex|^2 - offset^2.
+// It is the error of the plane the facet holds, so it reads the conditioning set_plane() stored
+// from that plane's own QR: recomputing the plane from the vertices in the order the facet lists
+// them gave a different QR (see thinnest_height in geometry.h).
 template <int D>
 double Engine<D>::nearest_error(std::int32_t slot) const {
   const FacetRecord<D>& facet = arena_[slot];
-  std::array<const double*, D> corners{};
   double lever2 = 0.0;
-  for (int i = 0; i < D; ++i) {
-    corners[static_cast<std::size_t>(i)] = point(facet.vertices[static_cast<std::size_t>(i)]);
-    const double* p = corners[static_cast<std::size_t>(i)];
+  for (const std::int32_t vertex : facet.vertices) {
+    const double* p = point(vertex);
     lever2 = std::max(lever2, dot<D>(p, p) - facet.offset * facet.offset);
   }
-  const Plane<D> plane = facet_plane<D>(corners, interior_.data(), refine_aspect_);
-  if (!(plane.min_height > 0.0)) return std::numeric_limits<double>::infinity();
+  const double lever = std::sqrt(std::max(lever2, 0.0));
   // A refined normal: the tilt moves the offset by tilt * |vertex - foot|, plus tilt^2 |offset|.
-  if (plane.tilt > 0.0) {
-    return eps_ + plane.tilt * (std::sqrt(std::max(lever2, 0.0)) + plane.tilt * std::fabs(facet.offset));
-  }
-  return eps_ * (1.0 + std::sqrt(std::max(lever2, 0.0)) / plane.min_height);
+  if (facet.tilt > 0.0) return eps_ + facet.tilt * (lever + facet.tilt * std::fabs(facet.offset));
+  if (!(facet.min_height > 0.0)) return std::numeric_limits<double>::infinity();
+  return eps_ * (1.0 + lever / facet.min_height);
 }
 
 // How far the hull of all points reaches beyond a facet's hyperplane. Points dropped as coplanar
@@ -477,13 +491,49 @@ double Engine<D>::reach(std::int32_t slot) {
 // exact facets enclose the ball of radius min_F (offset_F - nearest_error(F)), which a thin facet
 // other than the nearest can undercut: a cluster with one point 1e9 away whose needle facets'
 // offsets are uncertain by far more than the nearest facet's (corpus/quality_diff/
-// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5). The
-// exact error is computed only where the cheap bound eps (1 + lever / min_height) (lever <= 2
-// sqrt(d), the scaled points' diameter) could undercut the best value so far.
+// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5). Every
+// live facet's error is computed (d dot products each, from the conditioning its plane stored).
+// A cheap skip by eps (1 + 2 sqrt(d) / min_height) once stood here; with min_height the
+// order-dependent min |R_kk| it did not bound the error (geometry.h, thinnest_height).
 template <int D>
 double Engine<D>::shortfall(std::int32_t nearest) const {
-  const double own = arena_[nearest].offset - nearest_error(nearest);
-  return arena_[nearest].offset - lowest_offset(nearest, own);
+  return arena_[nearest].offset - lowest_offset(nearest, distance_floor(nearest));
+}
+
+// A lower bound on the distance from the origin to a facet's simplex (distance_floor). offset
+// - nearest_error bounds the exact hyperplane's offset. And for any unit n, |x| >= n . x >= min over
+// the vertices of n . v on the simplex (a linear function is least at a vertex), with eps for the
+// rounding of those dot products, which needs no bound on the tilt: with the facet's own normal
+// it is the offset less the vertices' spread about the plane, which the QR keeps at rounding.
+// That one counts only where its hyperplane also separates the simplex from the segment from the
+// interior point c to the origin (n . x <= max(n . c, 0) on it; separated_low): then the segment
+// meets no facet, so the origin lies inside the closed surface of facets as c does. That needs c
+// inside it, which the initial simplex's inradius certifies (interior_certain_). In a set too
+// thin to orient, run with Options::orientation_factor = 0, c was not, and the separations alone
+// claimed 1.3e-9 s against the exact 7.3e-172 (corpus/lemmas/regression-zero-claim-open-bracket.bin).
+// Where a sliver's plane is rounding (two pairs of vertices nearly parallel, on the nudged cubes
+// of corpus/lemmas/regression-cube-degenerate-nearest-facet*.bin), its tilt bound (with the true
+// thinnest height) is far wider than that spread.
+template <int D>
+double Engine<D>::separated_low(std::int32_t slot, const double* normal) const {
+  if (!interior_certain_) return -std::numeric_limits<double>::infinity();
+  double low = std::numeric_limits<double>::infinity();
+  for (const std::int32_t vertex : arena_[slot].vertices) low = std::min(low, dot<D>(normal, point(vertex)));
+  low -= eps_;
+  return low > std::max(dot<D>(normal, interior_.data()), 0.0) + eps_ ? low : -std::numeric_limits<double>::infinity();
+}
+
+// The facet's own normal first, then its neighbours': a sliver lies within rounding of the
+// hyperplanes of the facets across its long ridges.
+template <int D>
+double Engine<D>::distance_floor(std::int32_t slot) const {
+  const FacetRecord<D>& facet = arena_[slot];
+  double best = std::max(facet.offset - nearest_error(slot), separated_low(slot, facet.normal.data()));
+  if (best > 0.0 && best >= facet.offset - 2.0 * eps_) return best;
+  for (const std::int32_t next : facet.neighbours) {
+    if (next >= 0 && arena_[next].live) best = std::max(best, separated_low(slot, arena_[next].normal.data()));
+  }
+  return best;
 }
 
 // Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in

@@ -14,6 +14,10 @@
 
 namespace pqh::hull {
 
+/// Engine::interior_certain_: the initial simplex's inradius over eps above which c's sign against
+/// every facet is not rounding (as Options::orientation_factor's default).
+constexpr double kInteriorMargin = 4.0;
+
 /// Tolerances of one run, in the units of the scaled points (s in [1, 2)).
 struct Tolerances {
   double scale{1.0};              ///< s = max |p_ij| of the scaled points
@@ -122,12 +126,18 @@ class Engine final : public PartialHull {
   [[nodiscard]] double nearest_error(std::int32_t slot) const;
   [[nodiscard]] double reach(std::int32_t slot);
   [[nodiscard]] double shortfall(std::int32_t nearest) const;
-  /// min(start, min over live facets but `skip` of offset - nearest_error), each facet's error
-  /// computed only where its cheap bound could go below the minimum so far.
+  /// A lower bound on the origin's distance from a facet's simplex (engine.cpp).
+  [[nodiscard]] double distance_floor(std::int32_t slot) const;
+  /// min over the facet's vertices of normal . v, less eps, when the hyperplane it gives also
+  /// separates the facet from the segment from the interior point to the origin; else -inf.
+  [[nodiscard]] double separated_low(std::int32_t slot, const double* normal) const;
+  /// min(start, min over live facets but `skip` of distance_floor).
   [[nodiscard]] double lowest_offset(std::int32_t skip, double start) const;
   // refit.h
   /// `open`: also when the facet supports the points, because its bracket leaves the sign open.
-  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open = false);
+  /// `crossed`: an outside ending whose facets all have floors above 0, refitted as an inside one.
+  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open = false,
+                     bool crossed = false);
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {
@@ -169,6 +179,9 @@ class Engine final : public PartialHull {
   double eps_;
   FacetArena<D> arena_;
   Vector<D> interior_{};  ///< the initial simplex's centroid: inside every later hull
+  /// The initial simplex's inradius exceeds kInteriorMargin eps: the sign of c against each of
+  /// its facets is not rounding, so c lies inside the surface every later hull's facets make.
+  bool interior_certain_{false};
   Stats stats_;
   double lever_factor_{0.0};  ///< 2 sqrt(d): the longest distance between points, in units of s
   /// The aspect (longest edge / thinnest height) above which a facet's QR thickness would exceed

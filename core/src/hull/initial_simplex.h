@@ -122,6 +122,8 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
   }
   // (A guard for the bound: flat only when the greedy heights show the points in a slab that thin
   // too, so the width the bound adds stays far inside the band.)
+  // The floors of the inside bound (Engine::distance_floor) by separation need c robustly inside.
+  interior_certain_ = inradius > kInteriorMargin * eps_;
   const double margin = input_.options.orientation_factor * eps_;
   if (!(inradius > margin) && min_height <= (D + 1) * margin) {
     output.flat_width = std::ldexp(min_height, input_.exponent);

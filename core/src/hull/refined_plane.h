@@ -82,7 +82,7 @@ template <int D>
 void refine_thin_plane(const std::array<const double*, D>& vertices, const double* interior, double aspect,
                        Plane<D>& plane) {
   constexpr int kColumns = D - 1;
-  if (!(plane.min_height > 0.0) || plane.max_edge <= aspect * plane.min_height) return;
+  if (!(plane.qr_height > 0.0) || plane.max_edge <= aspect * plane.qr_height) return;
   using detail::kU;
   // The edges, exactly: e = eh + el.
   double eh[kColumns][D];
@@ -224,7 +224,7 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   if (!(length > 0.5)) return;
   const double tilt = 2.0 * residual_bound / sigma_low / length + 4.0 * kU;
   // The QR normal's own tilt, as Engine::thickness counts it (u per unit of aspect, at least).
-  if (!(tilt < kU * plane.max_edge / plane.min_height)) return;
+  if (!(tilt < kU * plane.max_edge / plane.qr_height)) return;
   Vector<D> normal{};
   for (int r = 0; r < D; ++r) normal[static_cast<std::size_t>(r)] = (nh[r] + nl[r]) / length;
   double offset = 0.0;

@@ -18,8 +18,11 @@
 //   conv(P), gives Q <= U (plus the rounding of those dot products, eps);
 // - below: the partial hull's boundary holds no point nearer the origin than
 //   min_F dist(0, F), and for the refitted facet dist(0, F) >= min over its vertices of n'.v
-//   (|z| >= n'.z, and a linear function is least at a vertex); the other facets keep
-//   offset - nearest_error.
+//   (|z| >= n'.z, and a linear function is least at a vertex) where n' also separates it from
+//   the segment from the interior point to the origin; the other facets keep their
+//   distance_floor (engine.cpp).
+// An outside ending whose facets' floors all lie above 0 (`crossed`: a sliver's negative offset
+// was rounding) is refitted the same way, as an inside one.
 // The best n' is kept when it supports the points more tightly than the facet's own plane can;
 // both brackets are honest, and the refit's lower end is never below the facet's.
 // An inside facet that supports the points is refitted too when its bracket leaves the sign open
@@ -46,16 +49,14 @@ double Engine<D>::lowest_offset(std::int32_t skip, double start) const {
   for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
     const FacetRecord<D>& facet = arena_[slot];
     if (!facet.live || slot == skip) continue;
-    const double bound = facet.min_height > 0.0 ? eps_ * (1.0 + lever_factor_ / facet.min_height)
-                                                : std::numeric_limits<double>::infinity();
-    if (facet.offset - bound >= lowest) continue;
-    lowest = std::min(lowest, facet.offset - nearest_error(slot));
+    lowest = std::min(lowest, distance_floor(slot));
   }
   return lowest;
 }
 
 template <int D>
-bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open) {
+bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open,
+                              bool crossed) {
   using Column = Eigen::Matrix<double, D, 1>;
   const auto at = [this](std::int32_t index) { return Eigen::Map<const Column>(point(index)); };
   const FacetRecord<D>& facet = arena_[nearest];
@@ -110,9 +111,7 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
     const double length = normal.norm();
     if (!(length > 0.0) || !normal.allFinite()) continue;
     normal /= length;
-    double low = std::numeric_limits<double>::infinity();
-    for (const std::int32_t v : facet.vertices) low = std::min(low, normal.dot(at(v)));
-    vertex_low = std::max(vertex_low, low);
+    vertex_low = std::max(vertex_low, separated_low(nearest, normal.data()));
     double highest = -std::numeric_limits<double>::infinity();
     for (std::int32_t index = 0; index < n_ && highest < upper; ++index) {
       ++stats_.distance_tests;
@@ -120,14 +119,14 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
     }
     if (highest < upper) upper = highest, best = normal;
   }
-  const double own = std::max(facet.offset - nearest_error(nearest), vertex_low - eps_);
+  const double own = std::max(distance_floor(nearest), vertex_low);
   const double lower = lowest_offset(nearest, own);
   const double refit_bound = std::max(upper - lower, 0.0) + 2.0 * eps_;
   // Kept when n' supports the points more tightly than the facet's own plane moved out by its
   // reach (offset + reach, the old upper end): the lower end can only have risen.
   // An inside ending needs U > 0 (else n' itself says the origin is not inside, and the
   // facet's own answer, which quality() checks against Wolfe, stands).
-  const bool inside = facet.offset > 0.0;
+  const bool inside = crossed || facet.offset > 0.0;
   if ((inside && !(upper > 0.0)) || !std::isfinite(upper) || !(upper + eps_ < facet.offset + nearest_reach)) return false;
 
   // The merged facet: the run's d vertices first, then the rest of the cloud n' was fitted to.

@@ -1,0 +1,37 @@
+// Findings on slivers: facets over d points degenerate to rounding, whose hyperplanes are noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "corpus_file.h"
+
+namespace pqh {
+namespace {
+
+// Found by lemmas (session 12's 30-minute campaign). A 4-D cube of side 32 (s = 28) with a
+// duplicate and vertices nudged by 1e-9 s; the exact Q is 1.8966e-7 (6.8e-9 s), force closure
+// owed. The run ended outside, on a sliver [0 9 7 15] (two pairs of its vertices nearly
+// parallel) whose offset was 1.4e-14 s on the wrong side, and every algorithm answered 0: the
+// outside refit's U was right, but an outside ending adds outside_reach to the bound. Now every
+// facet's floor (Engine::distance_floor: the least n . v over its vertices, for a hyperplane
+// that also separates it from the segment from the interior point to the origin, its own or a
+// neighbour's) certifies the origin inside, and the sliver's refit gives the inside bracket.
+// The lower end needed the true thinnest height too (Plane::min_height): another sliver's offset
+// error had been understated 1e7 times by the smallest |R_kk| of the order it was built in.
+TEST(SliverRegression, OutsideEndingOnASliverIsCertifiedInside) {
+  const Points points = decoded("corpus/lemmas/regression-sliver-outside-ending.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_GT(exact.quality, 1e-9 * s) << "the premise: force closure is owed";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm) << ": " << result.message;
+    EXPECT_TRUE(result.force_closure) << to_string(algorithm);
+    EXPECT_LT(result.error_bound, 1e-9 * s) << to_string(algorithm) << ": a bracket inside the band";
+  }
+  expect_exact_and_certified(points, exact);
+}
+
+}  // namespace
+}  // namespace pqh
