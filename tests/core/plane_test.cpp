@@ -37,7 +37,7 @@ Plane<D> plane_of(const std::array<Vector<D>, D>& v, const std::array<int, D>& o
   std::array<const double*, D> corners{};
   for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])].data();
   const Vector<D> far{};  // the origin orients the plane; its side does not matter here
-  return plane_through<D>(corners, far.data());
+  return plane_through<D>(corners, far.data(), true);
 }
 
 template <int D>
@@ -61,11 +61,15 @@ void expect_thinnest_height_of_random_simplices(unsigned seed) {
       const Plane<D> plane = plane_of<D>(v, order);
       ASSERT_NEAR(plane.min_height, expected, 1e-9 * expected) << "seed " << seed << " trial " << trial;
       EXPECT_GE(plane.qr_height, plane.min_height * (1.0 - 1e-12)) << "seed " << seed << " trial " << trial;
+      EXPECT_LE(plane.height_floor, plane.min_height) << "seed " << seed << " trial " << trial;
+      EXPECT_GT(plane.height_floor, 0.0) << "seed " << seed << " trial " << trial;
       overstated += plane.qr_height > 1.01 * plane.min_height;
     } while (std::next_permutation(order.begin(), order.end()));
   }
   // The premise, past a segment: the smallest |R_kk| is not the thinnest height.
-  if (D > 2) EXPECT_GT(overstated, 0) << "seed " << seed;
+  if (D > 2) {
+    EXPECT_GT(overstated, 0) << "seed " << seed;
+  }
 }
 
 TEST(PlaneThrough, MinHeightIsTheThinnestHeightInEveryVertexOrder) {
@@ -93,6 +97,7 @@ TEST(PlaneThrough, ThinnestHeightOfASliverDoesNotDependOnTheOrder) {
   do {
     const Plane<4> plane = plane_of<4>(v, order);
     EXPECT_LT(plane.min_height, 1e-14) << order[0] << order[1] << order[2] << order[3];
+    EXPECT_LE(plane.height_floor, plane.min_height) << order[0] << order[1] << order[2] << order[3];
     largest_qr = std::max(largest_qr, plane.qr_height);
   } while (std::next_permutation(order.begin(), order.end()));
   EXPECT_GT(largest_qr, 1e-9) << "the premise: min |R_kk| depends on the order";

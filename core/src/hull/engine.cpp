@@ -51,12 +51,13 @@ double Engine<D>::thickness(const Plane<D>& plane) const {
 }
 
 template <int D>
-void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const {
+void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane, int apex_slot) const {
   facet.normal = plane.normal;
   facet.offset = plane.offset;
   facet.thickness = thickness(plane);
-  facet.min_height = plane.min_height;
+  facet.height_floor = plane.height_floor;
   facet.tilt = plane.tilt;
+  facet.apex_slot = static_cast<std::int8_t>(apex_slot);
 }
 
 template <int D>
@@ -453,11 +454,12 @@ std::vector<Facet> Engine<D>::facets() const {
 // thinnest height of the facet's simplex, from the same QR). The hyperplane still passes through
 // its vertices, so the tilt moves the origin's offset by tilt * |vertex - foot|, where the foot
 // (offset * normal) is the origin's projection and |vertex - foot|^2 = |vertex|^2 - offset^2.
-// It is the error of the plane the facet holds, so it reads the conditioning set_plane() stored
-// from that plane's own QR: recomputing the plane from the vertices in the order the facet lists
-// them gave a different QR (see thinnest_height in geometry.h).
+// It is the error of the plane the facet holds, so it rebuilds that plane's own QR, in the order
+// set_plane() recorded (apex last): the order the facet lists its vertices in gave another QR
+// (see thinnest_height in geometry.h). `tight` false takes Plane::height_floor instead, an upper
+// bound on the same error at no cost.
 template <int D>
-double Engine<D>::nearest_error(std::int32_t slot) const {
+double Engine<D>::nearest_error(std::int32_t slot, bool tight) const {
   const FacetRecord<D>& facet = arena_[slot];
   double lever2 = 0.0;
   for (const std::int32_t vertex : facet.vertices) {
@@ -467,8 +469,18 @@ double Engine<D>::nearest_error(std::int32_t slot) const {
   const double lever = std::sqrt(std::max(lever2, 0.0));
   // A refined normal: the tilt moves the offset by tilt * |vertex - foot|, plus tilt^2 |offset|.
   if (facet.tilt > 0.0) return eps_ + facet.tilt * (lever + facet.tilt * std::fabs(facet.offset));
-  if (!(facet.min_height > 0.0)) return std::numeric_limits<double>::infinity();
-  return eps_ * (1.0 + lever / facet.min_height);
+  double height = facet.height_floor;
+  if (tight) {
+    std::array<const double*, D> corners{};
+    int m = 0;
+    for (int i = 0; i < D; ++i) {
+      if (i != facet.apex_slot) corners[static_cast<std::size_t>(m++)] = point(facet.vertices[static_cast<std::size_t>(i)]);
+    }
+    corners[D - 1] = point(facet.vertices[static_cast<std::size_t>(facet.apex_slot)]);
+    height = plane_through<D>(corners, interior_.data(), true).min_height;
+  }
+  if (!(height > 0.0)) return std::numeric_limits<double>::infinity();
+  return eps_ * (1.0 + lever / height);
 }
 
 // How far the hull of all points reaches beyond a facet's hyperplane. Points dropped as coplanar
@@ -491,10 +503,10 @@ double Engine<D>::reach(std::int32_t slot) {
 // exact facets enclose the ball of radius min_F (offset_F - nearest_error(F)), which a thin facet
 // other than the nearest can undercut: a cluster with one point 1e9 away whose needle facets'
 // offsets are uncertain by far more than the nearest facet's (corpus/quality_diff/
-// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5). Every
-// live facet's error is computed (d dot products each, from the conditioning its plane stored).
-// A cheap skip by eps (1 + 2 sqrt(d) / min_height) once stood here; with min_height the
-// order-dependent min |R_kk| it did not bound the error (geometry.h, thinnest_height).
+// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5).
+// lowest_offset() skips a facet whose offset less its error by Plane::height_floor cannot undercut
+// the lowest so far. The skip once took the smallest |R_kk| of the listed order as the height,
+// which did not bound the error (geometry.h, thinnest_height).
 template <int D>
 double Engine<D>::shortfall(std::int32_t nearest) const {
   return arena_[nearest].offset - lowest_offset(nearest, distance_floor(nearest));

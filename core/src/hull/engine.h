@@ -123,7 +123,8 @@ class Engine final : public PartialHull {
   void queue_if_outside(std::int32_t slot);
   [[nodiscard]] Facet export_facet(std::int32_t slot) const;
   [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
-  [[nodiscard]] double nearest_error(std::int32_t slot) const;
+  /// The rounding in a facet's offset (engine.cpp); `tight` false: a cheap upper bound on it.
+  [[nodiscard]] double nearest_error(std::int32_t slot, bool tight = true) const;
   [[nodiscard]] double reach(std::int32_t slot);
   [[nodiscard]] double shortfall(std::int32_t nearest) const;
   /// A lower bound on the origin's distance from a facet's simplex (engine.cpp).
@@ -165,7 +166,7 @@ class Engine final : public PartialHull {
     if (facet >= 0 && height >= -arena_[facet].thickness) arena_[facet].coplanar_set.push_back(index);
   }
   [[nodiscard]] double unscale(double value) const;
-  void set_plane(FacetRecord<D>& facet, const Plane<D>& plane) const;
+  void set_plane(FacetRecord<D>& facet, const Plane<D>& plane, int apex_slot) const;
   /// A facet's thickness from its plane's conditioning (see set_plane).
   [[nodiscard]] double thickness(const Plane<D>& plane) const;
   /// Assigns a point to the first facet of `targets` it lies beyond (by more than that facet's

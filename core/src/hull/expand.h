@@ -531,7 +531,7 @@ bool Engine<D>::build_cone(std::int32_t apex, EngineOutput& output) {
     facet.vertices[ridge_slot] = apex;
     facet.neighbours.fill(-1);
     facet.neighbours[ridge_slot] = ridge.beyond;
-    set_plane(facet, planes_[k]);
+    set_plane(facet, planes_[k], static_cast<int>(ridge_slot));
     facet.mark = stamp_;
     facet.visible = false;
     FacetRecord<D>& beyond = arena_[ridge.beyond];

@@ -27,9 +27,15 @@ struct Plane {
   double offset{0.0};
   /// Distance of the last point (the apex) from the affine hull of the other d - 1 (the ridge).
   double apex_height{0.0};
-  /// The simplex's thinnest height, whatever the order of its vertices (thinnest_height below):
-  /// the offset error (Engine::nearest_error) takes the normal's tilt as eps / min_height.
+  /// The simplex's thinnest height, whatever the order of its vertices (thinnest_height below),
+  /// when plane_through is asked for it (else 0): the offset error (Engine::nearest_error) takes
+  /// the normal's tilt as eps / min_height.
   double min_height{0.0};
+  /// A lower bound on min_height from the same QR at no cost: the simplex's volume is
+  /// prod |R_kk| / m!, a face's at most L^(m-1) / (m-1)! (Hadamard; L <= 2 max_edge the longest
+  /// edge), and a height is m volume / its face's, so min_height >= prod |R_kk| / L^(m-1); halved
+  /// for rounding. Engine::lowest_offset skips facets by it.
+  double height_floor{0.0};
   /// Smallest |R_kk| of the QR below: never less than min_height, and it can be far more. The
   /// heuristics take it as the height: the thickness (coplanar points, whose loss reach()
   /// measures) and the refinement gate. With min_height there instead, thicker facets dropped
@@ -85,7 +91,7 @@ double thinnest_height(const double (&r)[M][M + 1], const double (&diagonal)[M])
 /// with the apex column last, |R_{d-2,d-2}| is the apex's height over the ridge. The normal is
 /// oriented so that `interior` lies on its negative side.
 template <int D>
-Plane<D> plane_through(const std::array<const double*, D>& vertices, const double* interior) {
+Plane<D> plane_through(const std::array<const double*, D>& vertices, const double* interior, bool thinnest = false) {
   constexpr int kColumns = D - 1;
   double columns[kColumns][D];
   double beta[kColumns];
@@ -118,9 +124,10 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
     }
     diagonal[k] = alpha;
     plane.qr_height = k == 0 || norm < plane.qr_height ? norm : plane.qr_height;
+    plane.height_floor = (k == 0 ? 0.5 : plane.height_floor / (2.0 * plane.max_edge)) * norm;
     if (k == kColumns - 1) plane.apex_height = norm;
   }
-  plane.min_height = thinnest_height<kColumns>(columns, diagonal);
+  if (thinnest) plane.min_height = thinnest_height<kColumns>(columns, diagonal);
   // normal = H_0 H_1 ... H_{d-2} e_{d-1}
   Vector<D> x{};
   x[D - 1] = 1.0;

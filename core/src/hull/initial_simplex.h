@@ -110,7 +110,7 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
       corners[m] = point(chosen[c]);
       ++m;
     }
-    set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_));
+    set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_), D - 1);  // as listed
   }
   // Too thin to orient (Options::orientation_factor): a 3-D slab 6.4e-14 s thick, about 3 eps, had
   // its centroid within rounding of the facets through the origin; one came out inside-out and the

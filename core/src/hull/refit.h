@@ -49,6 +49,7 @@ double Engine<D>::lowest_offset(std::int32_t skip, double start) const {
   for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
     const FacetRecord<D>& facet = arena_[slot];
     if (!facet.live || slot == skip) continue;
+    if (facet.offset - nearest_error(slot, false) >= lowest) continue;  // distance_floor is at least that
     lowest = std::min(lowest, distance_floor(slot));
   }
   return lowest;
@@ -93,7 +94,7 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
       std::array<const double*, D> corners{};
       for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = point(cloud[pick[static_cast<std::size_t>(i)]]);
       const Plane<D> plane = plane_through<D>(corners, interior_.data());
-      if (plane.min_height > 0.0) candidates.push_back(Eigen::Map<const Column>(plane.normal.data()));
+      if (plane.qr_height > 0.0) candidates.push_back(Eigen::Map<const Column>(plane.normal.data()));
       int i = D - 1;
       while (i >= 0 && pick[static_cast<std::size_t>(i)] == cloud.size() - D + static_cast<std::size_t>(i)) --i;
       if (i < 0) break;
