@@ -176,8 +176,9 @@ EngineOutput Engine<D>::run() {
   // 1e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) 1.4e-14 s on
   // the wrong side, and answered 0 against the exact 6.8e-9 s, force closure owed
   // (corpus/lemmas/regression-sliver-outside-ending.bin).
-  if (output.ending == EngineOutput::Ending::outside && interior_certain_ &&
-      lowest_offset(-1, std::numeric_limits<double>::infinity()) > eps_) {
+  // (The nearest facet's floor first: on a clearly outside ending it ends the test.)
+  if (output.ending == EngineOutput::Ending::outside && interior_certain_ && distance_floor(nearest) > eps_ &&
+      lowest_offset(nearest, distance_floor(nearest)) > eps_) {
     const double nearest_reach = reach(nearest);
     if (refit_nearest(nearest, nearest_reach, output, false, true)) {
       output.ending = EngineOutput::Ending::inside;

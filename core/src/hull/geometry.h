@@ -54,8 +54,8 @@ struct Plane {
 /// 0's is 1 / |the sum of those rows|; 0 for a degenerate simplex. The smallest |R_kk| is not it:
 /// |R_kk| is a vertex's distance from the span of the edges before it, not of all the others, so
 /// it depends on the order and can be far more. On the nudged cube of
-/// corpus/open-findings/lemmas-campaign12-nudged-cube-zero-claim.bin the order a facet was built
-/// in and the order it lists its vertices in gave offset errors 1.8e-5 and 245 (scaled units).
+/// corpus/lemmas/regression-sliver-outside-ending.bin the order a facet was built in and the
+/// order it lists its vertices in gave offset errors 1.8e-5 and 245 (scaled units).
 template <int M>
 double thinnest_height(const double (&r)[M][M + 1], const double (&diagonal)[M]) {
   double inverse[M][M] = {};  // inverse[c][i]: row i, column c of R^-1 (upper triangular)

@@ -21,7 +21,7 @@
 //   (|z| >= n'.z, and a linear function is least at a vertex) where n' also separates it from
 //   the segment from the interior point to the origin; the other facets keep their
 //   distance_floor (engine.cpp).
-// An outside ending whose facets' floors all lie above 0 (`crossed`: a sliver's negative offset
+// An outside ending whose facets' floors all lie above eps (`crossed`: a sliver's negative offset
 // was rounding) is refitted the same way, as an inside one.
 // The best n' is kept when it supports the points more tightly than the facet's own plane can;
 // both brackets are honest, and the refit's lower end is never below the facet's.
