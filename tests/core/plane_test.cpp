@@ -81,10 +81,11 @@ TEST(PlaneThrough, MinHeightIsTheThinnestHeightInEveryVertexOrder) {
 }
 
 // Facet [11 7 12 15] of the nudged 4-D cube (corpus/lemmas/regression-sliver-outside-ending.bin,
-// scaled by 2^-4): four points within 1e-7 of a 2-flat, a simplex degenerate to rounding. Its
-// thinnest height is rounding in every vertex order; the smallest |R_kk| is not, and in one
-// order it was 2.1e-8, which had put that facet's offset error at 1.8e-5 where the order it
-// lists its vertices in gave 245 (the offset itself moves from 0.758 to 0.839 between orders).
+// divided by 16): four points within 1e-7 of a 2-flat, a simplex degenerate to rounding. Its
+// thinnest height is rounding in every vertex order; the smallest |R_kk| is not: 2.1e-8 in one
+// order. The engine's build order had put that facet's offset error at 1.8e-5 (in its units, the
+// points over 32) where the order it lists its vertices in gave 245; the offset itself moves from
+// 0.758 to 0.839 between orders.
 TEST(PlaneThrough, ThinnestHeightOfASliverDoesNotDependOnTheOrder) {
   const std::array<Vector<4>, 4> v{{
       {0x1.fffffffffffe5p-3, 0x1.4000006800000p-1, 0x1.3fffff87ffff9p-1, 0x1.ffffffbffffffp-3},

@@ -8,10 +8,11 @@
 namespace pqh {
 namespace {
 
-// Found by lemmas (session 12's 30-minute campaign). A 4-D cube of side 32 (s = 28) with a
-// duplicate and vertices nudged by 1e-9 s; the exact Q is 1.8966e-7 (6.8e-9 s), force closure
-// owed. The run ended outside, on a sliver [0 9 7 15] (two pairs of its vertices nearly
-// parallel) whose offset was 1.4e-14 s on the wrong side, and every algorithm answered 0: the
+// Found by lemmas (session 12's 30-minute campaign). 4-D, 16 points, most of them vertices of a
+// cube of side 32, some repeated, nudged by up to 2.4e-7 (s = 38.7); the exact Q is 1.8966e-7
+// (4.9e-9 s), force closure owed. The run ended outside, on a sliver [0 9 7 15] (two pairs of its
+// vertices nearly parallel) whose offset of -4.7e-8 had the wrong sign, well within its own error
+// bound (3.9e3: its plane is noise), and every algorithm answered 0: the
 // outside refit's U was right, but an outside ending adds outside_reach to the bound. Now every
 // facet's floor (Engine::distance_floor: the least n . v over its vertices, for a hyperplane
 // that also separates it from the segment from the interior point to the origin, its own or a

@@ -173,9 +173,9 @@ EngineOutput Engine<D>::run() {
   output.skipped = skipped_;
   // An outside ending on a facet whose negative offset is rounding, while every facet's floor
   // certifies the origin inside: the inside bracket of the refitted facet. A 4-D cube nudged by
-  // 1e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) 1.4e-14 s on
-  // the wrong side, and answered 0 against the exact 6.8e-9 s, force closure owed
-  // (corpus/lemmas/regression-sliver-outside-ending.bin).
+  // 6e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) whose offset,
+  // -1.2e-9 s, lay well within its error bound, and answered 0 against the exact 4.9e-9 s, force
+  // closure owed (corpus/lemmas/regression-sliver-outside-ending.bin).
   // (The nearest facet's floor first: on a clearly outside ending it ends the test.)
   if (output.ending == EngineOutput::Ending::outside && interior_certain_ && distance_floor(nearest) > eps_ &&
       lowest_offset(nearest, distance_floor(nearest)) > eps_) {
