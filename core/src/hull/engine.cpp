@@ -177,8 +177,10 @@ EngineOutput Engine<D>::run() {
   // -1.2e-9 s, lay well within its error bound, and answered 0 against the exact 4.9e-9 s, force
   // closure owed (corpus/lemmas/regression-sliver-outside-ending.bin).
   // (The nearest facet's floor first: on a clearly outside ending it ends the test.)
-  if (output.ending == EngineOutput::Ending::outside && interior_certain_ && distance_floor(nearest) > eps_ &&
-      lowest_offset(nearest, distance_floor(nearest)) > eps_) {
+  const double nearest_floor = output.ending == EngineOutput::Ending::outside && interior_certain_
+                                   ? distance_floor(nearest)
+                                   : -std::numeric_limits<double>::infinity();
+  if (nearest_floor > eps_ && lowest_offset(nearest, nearest_floor) > eps_) {
     const double nearest_reach = reach(nearest);
     if (refit_nearest(nearest, nearest_reach, output, false, true)) {
       output.ending = EngineOutput::Ending::inside;
