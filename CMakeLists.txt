@@ -15,6 +15,13 @@ option(PQH_WERROR "Treat warnings in pqh's own code as errors" OFF)
 option(PQH_INSTALL "Generate the install and export rules" ${PQH_TOP_LEVEL})
 set(PQH_MUTANT "" CACHE STRING "Compile-time mutant of the core for the gate's mutation check (empty: none)")
 
+# ccache, where present, makes rebuilds of unchanged sources (mutants, other worktrees, CI on a
+# machine that built before) cost a cache lookup.
+find_program(PQH_CCACHE ccache)
+if(PQH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PQH_CCACHE})
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
