@@ -38,6 +38,9 @@ nlohmann::json core_json(const Result& result) {
   json["status"] = std::string(to_string(result.status));
   json["algorithm"] = std::string(to_string(result.algorithm));
   json["error_bound"] = result.error_bound;
+  json["certified"] = result.certified;
+  json["lower_bound"] = result.lower_bound;
+  json["upper_bound"] = result.upper_bound;
   json["nearest_facet"] = result.nearest_facet;
   if (!result.witness_indices.empty()) {
     json["witness_indices"] = result.witness_indices;

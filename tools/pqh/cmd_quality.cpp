@@ -31,6 +31,9 @@ nlohmann::json to_json(const Result& result) {
   json["iterations"] = result.stats.iterations;
   json["terminated_early"] = result.stats.terminated_early;
   json["error_bound"] = result.error_bound;
+  json["certified"] = result.certified;
+  json["lower_bound"] = result.lower_bound;
+  json["upper_bound"] = result.upper_bound;
   json["nearest_facet"] = result.nearest_facet;
   json["definition4_distance"] = result.definition4_distance;
   json["seconds"] = result.stats.seconds;

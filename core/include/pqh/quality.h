@@ -7,6 +7,7 @@
 /// while containing the origin: 0 and not force closure.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -118,7 +119,15 @@ struct Result {
 
   double quality{0.0};            ///< signed, per the convention above
   bool force_closure{false};      ///< origin strictly inside a full-dimensional hull
-  double error_bound{0.0};        ///< the core's own bound on |quality - exact quality|
+  /// The certificate's verdict (DESIGN.md, "Certificates"): certify() proved
+  /// lower_bound <= exact Q <= upper_bound from the input points and this result's witnesses, and
+  /// that bracket puts the answer within DESIGN.md's agreement (error_bound <= 1e-9 s) with the
+  /// decision (force_closure) right. false: the bracket still holds, but is wider than that.
+  bool certified{false};
+  double lower_bound{-std::numeric_limits<double>::infinity()};  ///< proved: exact Q >= lower_bound
+  double upper_bound{std::numeric_limits<double>::infinity()};   ///< proved: exact Q <= upper_bound
+  /// max(quality - lower_bound, upper_bound - quality): a proved bound on |quality - exact Q|.
+  double error_bound{0.0};
   /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2). A merged
   /// facet has more than d: a final facet that a point lay beyond, refitted (core/src/hull/refit.h),
   /// lists the run's d vertices first, then the other points it was refitted to; its hyperplane is
