@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "pqh/check_hull.h"
@@ -15,13 +16,44 @@ const std::vector<Algorithm>& fuzzed_algorithms() {
   return algorithms;
 }
 
+namespace {
+
+// One execution in this many runs the exact oracle (libFuzzer builds; replay builds check all).
+std::uint64_t exact_every() {
+#ifdef PQH_FUZZ_SAMPLE_EXACT
+  static const std::uint64_t every = [] {
+    const char* text = std::getenv("PQH_FUZZ_EXACT_EVERY");
+    const long long value = text ? std::atoll(text) : 16;
+    return value >= 1 ? static_cast<std::uint64_t>(value) : std::uint64_t{16};
+  }();
+  return every;
+#else
+  return 1;
+#endif
+}
+
+}  // namespace
+
+Checks sampled_checks(const std::uint8_t* data, std::size_t size, const Points& points) {
+  Checks checks;
+  if (points.cols() <= kAlwaysExactPoints || exact_every() == 1) return checks;
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bit
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
+  if (hash % exact_every() == 0) return checks;
+  checks.exact = false;
+  checks.all_hulls = false;
+  checks.hull_algorithm = static_cast<std::size_t>((hash / exact_every()) % fuzzed_algorithms().size());
+  return checks;
+}
+
 void finding(const char* target, const std::string& what, const Points& points) {
   std::fprintf(stderr, "%s finding: %s\n%s", target, what.c_str(), write_qhull(points, "finding").c_str());
   std::fflush(stderr);
   __builtin_trap();
 }
 
-void check_against_oracle(const Points& points, const char* target) {
+void check_against_oracle(const Points& points, const char* target, const Checks& checks) {
+  const bool exact_check = checks.exact;
   const bool valid = validate_points(points).is_ok();
   Options options;
   options.keep_hull = true;
@@ -34,9 +66,12 @@ void check_against_oracle(const Points& points, const char* target) {
     }
     return;
   }
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) {
-    finding(target, "oracle failed: " + std::string(to_string(exact.status)) + " " + exact.message, points);
+  oracle::ExactResult exact;
+  if (exact_check) {
+    exact = oracle::exact_quality(points);
+    if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) {
+      finding(target, "oracle failed: " + std::string(to_string(exact.status)) + " " + exact.message, points);
+    }
   }
   const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
   const Result* first = nullptr;
@@ -49,11 +84,13 @@ void check_against_oracle(const Points& points, const char* target) {
     if (result.status != Status::ok && result.status != Status::not_full_dimensional) {
       finding(target, name + " returned " + std::string(to_string(result.status)) + ": " + result.message, points);
     }
-    const oracle::Agreement agreement = oracle::compare(points, result, exact);
-    if (!agreement.agree) {
-      finding(target, name + " disagrees with the oracle: " + std::string(oracle::to_string(agreement.findings[0].failure)) +
-                          ": " + agreement.findings[0].message,
-              points);
+    if (exact_check) {
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      if (!agreement.agree) {
+        finding(target, name + " disagrees with the oracle: " + std::string(oracle::to_string(agreement.findings[0].failure)) +
+                            ": " + agreement.findings[0].message,
+                points);
+      }
     }
     const oracle::Verdict verdict = oracle::verify(points, result);
     if (!verdict.ok) {
@@ -63,7 +100,8 @@ void check_against_oracle(const Points& points, const char* target) {
     }
     // A flat set has no d-dimensional hull to check, and pqh-fast's outside path builds none.
     const bool hull_free = result.algorithm == Algorithm::pqh_fast && result.stats.hyperplanes_created == 0;
-    if (result.status == Status::ok && !hull_free) {
+    const bool hull_sampled = checks.all_hulls || results.size() - 1 == checks.hull_algorithm;
+    if (result.status == Status::ok && !hull_free && hull_sampled) {
       const HullCheck hull = check_hull(points, result, options);
       if (!hull.ok()) finding(target, name + " check_hull: " + hull.summary(), points);
     }

@@ -1,5 +1,8 @@
 // Fuzz target `grasp_diff`: bytes -> a grasp (2-5 contacts on a bar, box, cylinder or sphere, mu,
-// k <= 12, model, union or a small Minkowski set) -> its wrenches, checked as in quality_diff.
+// k <= 12, model, union or a Minkowski set of at most 64 wrenches) -> its wrenches, checked as in
+// quality_diff: on every execution the statuses, the certificates (exact verify()), the algorithms'
+// agreement and check_hull() on one algorithm's hull; on n <= 8 wrenches and on one execution in 16
+// by a hash of the input bytes, also the exact oracle and check_hull() on every hull.
 // This is where the real degeneracy lives: each contact's k wrenches lie on an ellipse in a 2-flat.
 #include <cmath>
 #include <cstdint>
@@ -13,8 +16,9 @@ namespace {
 
 // Bytes: object, contacts, k, mu, model, wrench set, torque-scale exponent, then a 64-bit seed.
 constexpr std::size_t kHeader = 7;
-// The oracle's cost grows with the set: Minkowski sets are kept to at most this many points.
-constexpr std::int64_t kMaxMinkowskiPoints = 256;
+// The cost of every check grows with the set: Minkowski sets are kept to at most this many points
+// (two contacts of k <= 8 edges): in 6-D the hulls, and so every check, grow fast with n.
+constexpr std::int64_t kMaxMinkowskiPoints = 64;
 
 }  // namespace
 
@@ -44,6 +48,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!minkowski) fuzz::finding("grasp_diff", "build_wrenches refused a union set: " + wrenches.outcome.message, Points(6, 0));
     return 0;
   }
-  fuzz::check_against_oracle(wrenches.wrenches, "grasp_diff");
+  fuzz::check_against_oracle(wrenches.wrenches, "grasp_diff", fuzz::sampled_checks(data, size, wrenches.wrenches));
   return 0;
 }

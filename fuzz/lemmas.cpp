@@ -6,6 +6,10 @@
 //   nearest distance (the oracle's verify() and compare());
 // - the partial hull's inscribed-ball bound (its smallest facet offset) never decreases after the
 //   switch and never exceeds the exact Q.
+// Every execution checks Lemma 1 exactly, verify()'s exact check of the stopping facet, and the
+// bound against the upper bound verify() proves. The exact Q itself (oracle::exact_quality(), a
+// CGAL triangulation, then compare()) is computed on sets of n <= 8 and on one execution in 16
+// chosen by a hash of the input bytes (differential.h, sampled_checks(); always in the ctest replay).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -105,8 +109,14 @@ class LemmaWatcher : public Observer {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const Points points = fuzz::decode_points(data, size);
   if (points.cols() < 1 || !validate_points(points).is_ok()) return 0;
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) return 0;
+  // The exact Q (a CGAL triangulation) on a sample (differential.h, sampled_checks()); on every
+  // execution the bounds are held against the exact upper bound that verify() proves instead.
+  const bool exact_check = fuzz::sampled_checks(data, size, points).exact;
+  oracle::ExactResult exact;
+  if (exact_check) {
+    exact = oracle::exact_quality(points);
+    if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) return 0;
+  }
   const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
   // pqh-fast runs the same engine when Wolfe cannot rule the origin outside.
   for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
@@ -116,16 +126,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
       fuzz::finding("lemmas", name + " returned " + std::string(to_string(result.status)), points);
     }
-    const oracle::Agreement agreement = oracle::compare(points, result, exact);
-    if (!agreement.agree) fuzz::finding("lemmas", name + " Lemma 2 answer is not the exact Q: " + agreement.findings[0].message, points);
+    if (exact_check) {
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      if (!agreement.agree) fuzz::finding("lemmas", name + " Lemma 2 answer is not the exact Q: " + agreement.findings[0].message, points);
+    }
     const oracle::Verdict verdict = oracle::verify(points, result);
     if (!verdict.ok) fuzz::finding("lemmas", name + " Lemma 2 facet: " + verdict.findings[0].message, points);
+    // exact Q <= ceiling: the exact Q itself when computed, else the certificate's proved upper bound.
+    const double ceiling = exact_check ? exact.quality : verdict.upper_bound;
     for (std::size_t i = 0; i < watcher.bounds.size(); ++i) {
       if (i > 0 && watcher.bounds[i] < watcher.bounds[i - 1] - result.error_bound) {
         fuzz::finding("lemmas", name + " inscribed-ball bound decreased", points);
       }
-      if (watcher.bounds[i] > exact.quality + tolerance + result.error_bound) {
-        fuzz::finding("lemmas", name + " inscribed-ball bound exceeds the exact Q", points);
+      if (watcher.bounds[i] > ceiling + tolerance + result.error_bound) {
+        fuzz::finding("lemmas", name + " inscribed-ball bound exceeds the exact Q" +
+                                    std::string(exact_check ? "" : " (its proved upper bound)"),
+                      points);
       }
     }
   }

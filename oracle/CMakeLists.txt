@@ -18,6 +18,12 @@ target_include_directories(pqh_oracle PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Dekker's exact product in src/determinant.cpp must not be contracted into fused multiply-adds.
 target_compile_options(pqh_oracle PRIVATE -ffp-contract=off)
+# Fuzz builds: libFuzzer learns from core/ (and tools/io), not from CGAL's templates or GMP, so the
+# oracle gets no coverage instrumentation (the sanitizers, when on, still apply to it).
+if(PQH_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(pqh_oracle PRIVATE -fno-sanitize=fuzzer-no-link
+    -fno-sanitize-coverage=func,bb,edge,indirect-calls,trace-pc,trace-pc-guard,inline-8bit-counters,inline-bool-flag,pc-table,trace-cmp,trace-div,trace-gep,stack-depth)
+endif()
 target_link_libraries(pqh_oracle PUBLIC pqh_core
                       PRIVATE gmpxx CGAL::CGAL $<BUILD_INTERFACE:pqh_warnings>)
 
