@@ -1,4 +1,4 @@
-# pqh::core: the floating-point library (Eigen only).
+# pqh::core: the floating-point library (Eigen; GMP for certify()'s exact signs).
 # Every .cpp under src/ (one folder level deep) belongs to the core; CONFIGURE_DEPENDS re-globs
 # when a file is added, so a new source needs no edit here.
 file(GLOB PQH_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/*/*.cpp)
@@ -8,7 +8,8 @@ set_target_properties(pqh_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pqh_core)
 target_include_directories(pqh_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pqh_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:pqh_warnings>)
+# GMP decides, exactly, the few orientation signs certify()'s float filter leaves open (src/certify).
+target_link_libraries(pqh_core PUBLIC Eigen3::Eigen PRIVATE gmp $<BUILD_INTERFACE:pqh_warnings>)
 target_compile_features(pqh_core PUBLIC cxx_std_20)
 if(PQH_MUTANT)
   # The gate's mutation check (ci/mutants) builds the core with one named mutant switched on.

@@ -1,0 +1,138 @@
+// The sign of det[v_0 ... v_{d-1}] for d points of the input (the side of the origin against the
+// facet they span), for certify(): a floating-point filter with a rigorous error bound, and exact
+// integer arithmetic (GMP) for the signs the filter cannot decide. docs/design.md, "The
+// certificate", derives the filter's bound.
+#include "orientation.h"
+
+#include <gmp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "rounding.h"
+
+namespace pqh::certify_detail {
+namespace {
+
+using Matrix = std::array<std::array<double, 8>, 8>;  // [row][column], d <= 8
+
+// Gaussian elimination with partial pivoting on A, whose columns each have their largest entry in
+// [2^-100, 2), every entry within 2^-1075 of the exact one times the column's power of two. Theorem 9.3 of Higham: L U = P A + E with |E| <= gamma_d |L| |U|. Every |l_ij| <= 1, so
+// column k of |L| |U| is at most c_k = sum_{j<=k} |u_jk| entrywise, and Hadamard's inequality,
+// applied to each of the 2^d - 1 terms that multilinearity gives for det(LU - E) - det(LU), bounds
+// |det(P A) - prod u_kk| by ((1 + gamma_d)^d - 1) d^(d/2) prod c_k. kTiny in c_k covers underflow.
+int filtered_sign(Matrix a, int d) {
+  int sign = 1;
+  for (int k = 0; k < d; ++k) {
+    int pivot = k;
+    for (int r = k + 1; r < d; ++r) {
+      if (std::abs(a[r][k]) > std::abs(a[pivot][k])) pivot = r;
+    }
+    if (a[pivot][k] == 0.0) return 0;  // undecided: the exact sign decides
+    if (pivot != k) std::swap(a[pivot], a[k]), sign = -sign;
+    for (int r = k + 1; r < d; ++r) {
+      const double l = a[r][k] / a[k][k];
+      for (int c = k + 1; c < d; ++c) a[r][c] -= l * a[k][c];
+    }
+  }
+  const double g = gamma(d);
+  // The bound's own rounding (fewer than 3d + 3 operations on positive terms, each within u) is
+  // covered by the factor 1 + 1e-12 many times over; so is the product's below.
+  double bound = d * g * (1.0 + d * g) * (1.0 + 1e-12);
+  double product = 1.0;
+  for (int k = 0; k < d; ++k) {
+    double column = kTiny;
+    for (int j = 0; j <= k; ++j) column += std::abs(a[j][k]);
+    bound *= column * std::sqrt(static_cast<double>(d));
+    product *= a[k][k];
+  }
+#if PQH_MUTANT_certify_filter_unbounded  // mutant: the float filter trusts every nonzero product
+  bound = 0.0;
+#endif
+  if (std::abs(product) * (1.0 - 1e-12) <= bound) return 0;
+  return product > 0.0 ? sign : -sign;
+}
+
+// The exact sign: each double is an integer times a power of two, so scaling column k by 2^-e_k
+// (e_k its least exponent; positive, so the sign stays) makes every entry an integer, and Bareiss's
+// fraction-free elimination divides exactly.
+int exact_sign(const double* const* columns, int d) {
+  mpz_t m[8][8];
+  for (int c = 0; c < d; ++c) {
+    int least = 0;
+    bool any = false;
+    for (int r = 0; r < d; ++r) {
+      if (columns[c][r] == 0.0) continue;
+      int e = 0;
+      std::frexp(columns[c][r], &e);
+      least = any ? std::min(least, e - 53) : e - 53;
+      any = true;
+    }
+    for (int r = 0; r < d; ++r) {
+      mpz_init(m[r][c]);
+      if (columns[c][r] == 0.0) continue;
+      int e = 0;
+      const double mantissa = std::ldexp(std::frexp(columns[c][r], &e), 53);  // an integer < 2^53
+      mpz_set_d(m[r][c], mantissa);
+      mpz_mul_2exp(m[r][c], m[r][c], static_cast<mp_bitcnt_t>(e - 53 - least));
+    }
+  }
+  int sign = 1;
+  mpz_t previous, t;
+  mpz_init_set_ui(previous, 1);
+  mpz_init(t);
+  for (int k = 0; k < d && sign != 0; ++k) {
+    int pivot = k;
+    while (pivot < d && mpz_sgn(m[pivot][k]) == 0) ++pivot;
+    if (pivot == d) {
+      sign = 0;
+      break;
+    }
+    if (pivot != k) {
+      for (int c = 0; c < d; ++c) mpz_swap(m[pivot][c], m[k][c]);
+      sign = -sign;
+    }
+    for (int r = k + 1; r < d; ++r) {
+      for (int c = k + 1; c < d; ++c) {
+        mpz_mul(t, m[r][c], m[k][k]);
+        mpz_submul(t, m[r][k], m[k][c]);
+        mpz_divexact(m[r][c], t, previous);
+      }
+    }
+    mpz_set(previous, m[k][k]);
+  }
+  if (sign != 0) sign *= mpz_sgn(m[d - 1][d - 1]);
+  mpz_clears(previous, t, nullptr);
+  for (int r = 0; r < d; ++r) {
+    for (int c = 0; c < d; ++c) mpz_clear(m[r][c]);
+  }
+  return sign;
+}
+
+}  // namespace
+
+int orientation_sign(const double* const* scaled, const double* const* columns, int d, bool& exact) {
+  Matrix a{};
+  for (int c = 0; c < d; ++c) {
+    double largest = 0.0;
+    for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(scaled[c][r]));
+    if (largest >= 0x1p-100) {  // |entries| < 2 and the bound's product cannot underflow
+      for (int r = 0; r < d; ++r) a[r][c] = scaled[c][r];
+      continue;
+    }
+    // A small column comes from the exact coordinates, scaled so its largest entry lies in [1, 2)
+    // (each entry within 2^-1075 of exact, in kTiny).
+    largest = 0.0;
+    for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(columns[c][r]));
+    if (largest == 0.0) return exact = false, 0;  // a vertex at the origin
+    const int e = std::ilogb(largest);
+    for (int r = 0; r < d; ++r) a[r][c] = std::ldexp(columns[c][r], -e);
+  }
+  const int sign = filtered_sign(a, d);
+  exact = sign == 0;
+  return exact ? exact_sign(columns, d) : sign;
+}
+
+}  // namespace pqh::certify_detail
