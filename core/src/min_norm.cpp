@@ -372,6 +372,7 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
       options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * scaled_s;
   result.distance = std::ldexp(std::sqrt(corral.squared_norm), exponent);
   result.point = times_power_of_two(corral.point, exponent);
+  result.separating = separating_direction(q, corral);
   // Support listed by input index, so equal inputs give equal, readable results.
   std::vector<std::size_t> order(corral.indices.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

@@ -9,6 +9,7 @@
 
 #include "flat.h"
 #include "hull/engine.h"
+#include "pqh/certify.h"
 #include "pqh/min_norm.h"
 
 namespace pqh {
@@ -31,16 +32,13 @@ hull::EngineOutput run_engine(int d, const hull::EngineInput& input) {
 void take_witness(const MinNormResult& nearest, Result& result) {
   result.witness_indices = nearest.indices;
   result.witness_weights = nearest.weights;
+  result.witness_normal = -nearest.separating;
 }
 
-// The origin lies in the flat hull when its distance is within the min-norm error bound plus the
-// flatness threshold (the points may stick out of their flat by that much). The certificate is the
-// flat's hyperplane (nearest_normal, nearest_offset: every point lies near it, so the exact Q is at
-// most that slab's half-width, even when the exact points are full-dimensional) and the min-norm
-// witness (the exact distance is at most its length).
-// A set the engine found too thin to orient (flat_width > 0, EngineOutput::flat_width) may be full
-// rank for affine_rank(): its points lie within flat_width of a hyperplane, which the bound adds.
-void flat_result(const Points& points, double flat_thickness, double flat_width, Result& result) {
+// A flat set (affine rank < d, or too thin to orient a hull): the min-norm point is the answer,
+// and its witness with the flat's hyperplane (nearest_normal: every point lies near it, so both
+// of its half-spaces bound Q from above) is the certificate.
+void flat_result(const Points& points, double flat_width, Result& result) {
   const int rank = affine_rank(points);
   const MinNormResult nearest = min_norm_point(points);
   result.status = Status::not_full_dimensional;
@@ -58,9 +56,7 @@ void flat_result(const Points& points, double flat_thickness, double flat_width,
     result.message = "min-norm point of a flat set: " + nearest.message;
     return;
   }
-  // (The greedy height carries a few roundings of s; flat_thickness, at least eps, covers them.)
-  result.error_bound = nearest.error_bound + flat_thickness + flat_width;
-  result.quality = nearest.distance <= result.error_bound ? 0.0 : -nearest.distance;
+  result.quality = -nearest.distance;
   take_witness(nearest, result);
   const FlatPlane flat = least_spread_plane(points);
   if (flat.valid) {
@@ -71,6 +67,52 @@ void flat_result(const Points& points, double flat_thickness, double flat_width,
   result.stats.distance_tests += nearest.distance_tests;
 }
 
+// The certificate (DESIGN.md, "Certificates"): certify() proves [lower, upper] from the points and
+// the result's witnesses alone. The answer is the engine's estimate kept within that bracket, and 0
+// when the bracket holds 0; error_bound is the bracket's reach from the answer. A bracket that
+// leaves force closure unproved gets Wolfe's min-norm witness if it has none (it bounds Q from
+// below near 0, and from above when the origin is outside), and is proved again.
+void settle(const Points& points, double s, const Options& options, const MinNormResult* decided,
+            Result& result) {
+  if (result.status != Status::ok && result.status != Status::not_full_dimensional) return;
+  Bracket bracket = certify(points, result);
+  if (!(bracket.lower > 0.0) && result.witness_indices.empty()) {
+    const MinNormResult nearest = decided != nullptr ? *decided : min_norm_point(points);
+    if (decided == nullptr) result.stats.distance_tests += nearest.distance_tests;
+    if (nearest.status == Status::ok) {
+      Surface surface = std::move(result.surface);  // moved, not copied, with the rest
+      Result with = result;
+      take_witness(nearest, with);
+      with.surface = std::move(surface);
+      const Bracket narrower = certify(points, with);
+      // Kept when it narrows the bracket: otherwise it would be a witness that proves nothing.
+      if (narrower.lower > bracket.lower || narrower.upper < bracket.upper) {
+        bracket = narrower;
+        if (bracket.upper < 0.0) with.quality = -nearest.distance;
+        result = std::move(with);
+      } else {
+        result.surface = std::move(with.surface);
+      }
+    }
+  }
+  result.lower_bound = bracket.lower;
+  result.upper_bound = bracket.upper;
+  double quality = std::clamp(result.quality, bracket.lower, std::max(bracket.lower, bracket.upper));
+#if PQH_MUTANT_zero_keeps_bound  // mutant: the bound measured from the answer before it is snapped to 0
+  const double unsnapped = quality;
+#endif
+  if (bracket.lower <= 0.0 && bracket.upper >= 0.0) quality = 0.0;  // the sign is not proved
+  result.quality = quality;
+  result.force_closure = quality > 0.0;
+  // Rounded up: the exact difference of two doubles lies below the next double of the computed one.
+  result.error_bound = std::nextafter(std::max(quality - bracket.lower, bracket.upper - quality), INFINITY);
+#if PQH_MUTANT_zero_keeps_bound
+  result.error_bound = std::nextafter(std::max(unsnapped - bracket.lower, bracket.upper - unsnapped), INFINITY);
+#endif
+  const double tolerance = std::max(options.decision_band_factor * s, std::numeric_limits<double>::denorm_min());
+  result.certified = bracket.lower <= bracket.upper && result.error_bound <= tolerance;
+}
+
 }  // namespace
 
 Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
@@ -79,7 +121,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   result.algorithm = algorithm;
   result.dimension = static_cast<int>(points.rows());
   result.points = points.cols();
-  const auto finish = [&result, start]() -> Result {
+  double s = 0.0;
+  MinNormResult decided;
+  bool have_min_norm = false;
+  const auto finish = [&]() -> Result {
+    settle(points, s, options, have_min_norm ? &decided : nullptr, result);
     result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(result);
   };
@@ -96,10 +142,14 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
     return finish();
   }
   const int d = result.dimension;
-  const double s = points.cwiseAbs().maxCoeff();
+  s = points.cwiseAbs().maxCoeff();
   if (s == 0.0) {
+    // Q = 0 exactly: the witness (any point) and any direction certify it.
     result.status = Status::not_full_dimensional;
     result.message = "every point is the origin: the hull is the single point 0";
+    result.witness_indices = {0};
+    result.witness_weights = {1.0};
+    result.nearest_normal = Eigen::VectorXd::Unit(d, 0);
     return finish();
   }
   // Scaling by a power of two is exact and puts s in [1, 2), so no squared norm or hyperplane
@@ -109,16 +159,10 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   const double scale = std::ldexp(s, -exponent);
   const double n_or_d = static_cast<double>(std::max<std::int64_t>(points.cols(), d));
 
-  const double flat_thickness = std::max(options.rounding_factor * d * kUnitRoundoff * s,
-                                         AffineRankOptions{}.rounding_factor * n_or_d * kUnitRoundoff * s);
-
   // pqh-fast: decide inside/outside before any hull. Wolfe's run ends with x* in conv(P) and a
-  // certified bracket [|x*| - error_bound, |x*|] on the distance; when that excludes 0 the origin
-  // is outside, and -|x*| is the DESIGN.md quality itself (the outside case needs the min-norm
-  // point anyway, so a hull would add nothing). A non-force-closure grasp therefore costs one
-  // Wolfe run instead of a full hull. Otherwise the origin may be inside: pqh-heap takes over.
-  MinNormResult decided;
-  bool have_min_norm = false;
+  // bracket [|x*| - error_bound, |x*|] on the distance; when that excludes 0 the origin is outside,
+  // and -|x*| is the DESIGN.md quality itself, so a non-force-closure grasp costs one Wolfe run
+  // instead of a full hull. Otherwise the origin may be inside: pqh-heap takes over.
   if (algorithm == Algorithm::pqh_fast) {
     decided = min_norm_point(points);
     have_min_norm = decided.status == Status::ok;
@@ -130,11 +174,10 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
 #endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
-        flat_result(points, flat_thickness, 0.0, result);
+        flat_result(points, 0.0, result);
         return finish();
       }
       result.quality = -decided.distance;
-      result.error_bound = decided.error_bound;
       result.definition4_distance = std::numeric_limits<double>::quiet_NaN();
       take_witness(decided, result);
       return finish();
@@ -155,7 +198,6 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   hull::EngineOutput run = run_engine(d, input);
   run.stats.distance_tests += result.stats.distance_tests;
   result.stats = run.stats;
-  const double coplanar = std::ldexp(input.tolerances.coplanar, exponent);
 
   using Ending = hull::EngineOutput::Ending;
   switch (run.ending) {
@@ -164,37 +206,12 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.message = run.message;
       return finish();
     case Ending::flat:
-      flat_result(points, flat_thickness, run.flat_width, result);
+      flat_result(points, run.flat_width, result);
       return finish();
     case Ending::inside:
-      // Above: every point lies within nearest_reach of the Lemma 2 facet's hyperplane (measured,
-      // with eps for the rounding of those heights), so the exact Q is at most offset + reach + eps.
-      // Below: the partial hull's facets enclose the ball of radius offset and span input points,
-      // so the exact Q is at least offset less the rounding of the facets' offsets
-      // (nearest_shortfall, which counts every facet's, not only the nearest's).
       result.quality = run.nearest.offset;
-      // (Plus one subnormal spacing below 2^-1022, where scaling back rounds the offset.)
-      result.error_bound = std::max(run.nearest_reach + coplanar + run.nearest_error, run.nearest_shortfall);
-      // A facet that did not support the points, refitted (hull/refit.h): its own bracket.
-      if (run.nearest.vertices.size() > static_cast<std::size_t>(d)) result.error_bound = run.refit_bound;
-      if (std::abs(run.nearest.offset) < std::numeric_limits<double>::min() ||
-          result.error_bound < std::numeric_limits<double>::min()) {
-        result.error_bound += std::numeric_limits<double>::denorm_min();
-      }
       result.definition4_distance = run.nearest.offset;
-      // A bound this wide (features below degenerate_height, where facets are absorbed) leaves
-      // the sign open, while Wolfe's min-norm point may still certify that the origin is
-      // outside: 6 points within 1e-7 s and one at s ended inside at 1.8e-7 s with a bound of
-      // 3e-4 s, against the exact -2e-7 s (corpus/lemmas/regression-wide-inside-bound.bin).
-      if (result.quality <= result.error_bound) {
-        const MinNormResult nearest = have_min_norm ? decided : min_norm_point(points);
-        if (!have_min_norm) result.stats.distance_tests += nearest.distance_tests;
-        if (nearest.status == Status::ok && nearest.distance > nearest.error_bound) {
-          result.quality = -nearest.distance;
-          result.error_bound = nearest.error_bound;
-          take_witness(nearest, result);
-        }
-      }
+      result.surface = std::move(run.surface);
       break;
     case Ending::outside: {
       // The true outside distance is the min-norm point's (DESIGN.md), not a facet offset.
@@ -210,29 +227,6 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
 #else
       result.quality = -nearest.distance;
 #endif
-      result.error_bound = nearest.error_bound;
-      // The hull's own certificate: nearest's hyperplane separates the origin from every point by
-      // run.separation, a lower end of the bracket that may beat Wolfe's. A cube nudged by 5e-9 s
-      // with the origin 1.24e-9 s outside a face: Wolfe's bracket was twice the distance wide, so
-      // the answer became 0 against the exact -2.4e-12 (s = 2e-3), where the face's hyperplane
-      // certifies the distance to 3e-14 s (corpus/lemmas/regression-separating-facet-bound.bin).
-      // Only where DESIGN.md owes the decision: below it, 0 is within the contract, while a Wolfe
-      // witness 1.6e-13 s long can point so poorly that verify() cannot certify an outside claim
-      // from it (its plane 1.35 from supporting the points: lemmas -seed=26012,
-      // corpus/lemmas/regression-separation-below-the-band.bin).
-      // And only when Wolfe's bracket leaves the sign open: at s ~ 1e-315 a narrowed bound of 0
-      // undercut the one-spacing error of the rescaled answer (lemmas, session 9's campaign:
-      // corpus/lemmas/regression-separation-subnormal.bin).
-      if (run.separation > 0.0 && run.separation <= nearest.distance && nearest.distance <= nearest.error_bound &&
-          nearest.distance > options.decision_band_factor * s) {
-        result.error_bound = std::min(result.error_bound, nearest.distance - run.separation);
-        if (result.error_bound < std::numeric_limits<double>::min()) result.error_bound += std::numeric_limits<double>::denorm_min();
-      }
-      // Unless the min-norm point separates the origin from conv(P), the exact Q may be up to
-      // outside_reach: the hull may lack set-aside points, and a thick facet may be up to its
-      // thickness from supporting (9 points at 1.2e103 with features 1e-6 of that: 1e-7 s,
-      // corpus/lemmas/regression-zero-claim-witness-plane.bin).
-      if (nearest.distance <= nearest.error_bound) result.error_bound += run.outside_reach;
       result.definition4_distance = run.definition4_distance;
       take_witness(nearest, result);
       break;
@@ -242,13 +236,6 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   result.nearest_facet = run.nearest.vertices;
   result.nearest_normal = run.nearest.normal;
   result.nearest_offset = run.nearest.offset;
-  // On the boundary within the error bound: report 0, not force closure (DESIGN.md). The 0 is
-  // within |quality| + error_bound <= 2 * error_bound of the exact value.
-  if (std::abs(result.quality) <= result.error_bound) {
-    result.quality = 0.0;
-    result.error_bound *= 2.0;
-  }
-  result.force_closure = result.quality > 0.0;
   if (options.keep_hull) result.hull = std::move(run.hull);
   return finish();
 }

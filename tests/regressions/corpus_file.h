@@ -39,7 +39,8 @@ inline std::string failures(const std::vector<oracle::Finding>& findings) {
   return text;
 }
 
-// Every algorithm agrees with the exact oracle (DESIGN.md's rule) and passes verify().
+// Every algorithm agrees with the exact oracle (DESIGN.md's rule), is certified, and its proved
+// bracket holds the exact quality (compare()), and it passes verify().
 inline void expect_exact_and_certified(const Points& points, const oracle::ExactResult& exact,
                                        const Options& options = {}) {
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
@@ -47,6 +48,8 @@ inline void expect_exact_and_certified(const Points& points, const oracle::Exact
     ASSERT_EQ(result.status == Status::ok || result.status == Status::not_full_dimensional, true)
         << to_string(algorithm) << ": " << result.message;
     EXPECT_LE(std::abs(result.quality - exact.quality), result.error_bound) << to_string(algorithm);
+    EXPECT_TRUE(result.certified) << to_string(algorithm) << ": proved [" << result.lower_bound << ", "
+                                  << result.upper_bound << "] around " << result.quality;
     const oracle::Agreement agreement = oracle::compare(points, result, exact);
     EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
     const oracle::Verdict verdict = oracle::verify(points, result);

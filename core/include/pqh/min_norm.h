@@ -43,6 +43,9 @@ struct MinNormResult {
   Eigen::VectorXd point;               ///< x*
   std::vector<std::int32_t> indices;   ///< the support set (Wolfe's corral), at most d + 1 points
   std::vector<double> weights;         ///< positive barycentric weights, summing to 1
+  /// The direction n of the certificate behind error_bound: min_j n.p_j / |n| bounds the distance
+  /// from below (the run's x* less its projection on the corral's tangent space).
+  Eigen::VectorXd separating;
   /// Bound on |distance - exact distance|: the certified width |x*| - max(0, min_j n.p_j / |n|)
   /// (see MinNormOptions::optimality_tolerance) plus the rounding c * d * u * s
   /// (MinNormOptions::rounding_factor). It covers 0 whenever the origin may lie in conv(P), so

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pqh/certify.h"
 #include "pqh/points.h"
 #include "pqh/status.h"
 
@@ -141,12 +142,18 @@ struct Result {
   /// p[witness_indices[i]].
   std::vector<std::int32_t> witness_indices;
   std::vector<double> witness_weights;
+  /// With a witness: the outward normal u of a half-space u . x <= h that holds every point, from
+  /// Wolfe's certificate, so that Q <= h / |u| (certify() tries it).
+  Eigen::VectorXd witness_normal;
   /// The paper's Definition 4 distance: min over facets visible from the origin of the facet
   /// offset |o(F, 0)| (nearest vertex when the projection misses the facet); equals |quality| inside.
   /// NaN when no hull was built (pqh_fast's outside path).
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;        ///< filled when Options::keep_hull
+  /// The final (partial) hull as certify() reads it; empty when the run built none (outside and
+  /// flat endings prove their bracket from the witness and nearest_normal instead).
+  Surface surface;
   /// Outside points the engine set aside because adding them would pinch the hull (see
   /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points, and
   /// error_bound covers what the skipped ones could change.

@@ -9,6 +9,7 @@
 #include "expand.h"
 #include "initial_simplex.h"
 #include "refit.h"
+#include "pqh/min_norm.h"
 
 namespace pqh::hull {
 namespace {
@@ -105,7 +106,7 @@ EngineOutput Engine<D>::run() {
     // Algorithm 1, lines 4-8: QuickHull's selection while some facet has a non-positive offset.
     // The paper writes `o < 0`, but a zero offset puts the origin on that facet's hyperplane, not
     // inside, and Lemma 1 needs every offset > 0. In floating point "> 0" means beyond the facet's
-    // thickness (its rounding): the lemmas fuzzer found a 2-D facet through two points 1e-317 from
+    // thickness (its rounding): a 2-D facet through two points 1e-317 from
     // the origin whose offset was +1e-317 in doubles and <= 0 exactly
     // (corpus/lemmas/regression-lemma1-offset-within-rounding.bin). The count is kept as facets
     // come and go, which decides exactly what the loop over all facets would.
@@ -207,6 +208,7 @@ EngineOutput Engine<D>::run() {
     output.definition4_distance = output.nearest.offset;
   }
   if (input_.options.keep_hull) output.hull = export_hull(true);
+  if (output.ending == EngineOutput::Ending::inside) export_surface(output.surface);
   if (observer) observer->on_terminate(*this, &output.nearest);
   output.stats = stats_;
   return output;
@@ -445,6 +447,43 @@ std::vector<Facet> Engine<D>::export_hull(bool with_links) const {
     }
   }
   return hull;
+}
+
+// The live facets as certify() reads them (pqh/certify.h): vertices, neighbours by index in the
+// list, and for each facet a direction that its vertices lie far along: its normal, or, where
+// that normal is rounding (a sliver: some vertex lies below its plane beyond eps), the direction
+// of Wolfe's certificate for the facet's own simplex, which is then its distance from the origin;
+// so does a facet whose vertices do not lie clearly beyond the origin along it.
+template <int D>
+void Engine<D>::export_surface(Surface& surface) const {
+  std::vector<std::int32_t> index(static_cast<std::size_t>(arena_.slots()), -1);
+  std::int32_t count = 0;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (arena_[slot].live) index[static_cast<std::size_t>(slot)] = count++;
+  }
+  const auto size = static_cast<std::size_t>(count) * D;
+  surface.vertices.resize(size);
+  surface.neighbours.resize(size);
+  surface.normals.resize(size);
+  std::size_t at = 0;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    const FacetRecord<D>& facet = arena_[slot];
+    if (!facet.live) continue;
+    for (int i = 0; i < D; ++i, ++at) {
+      surface.vertices[at] = facet.vertices[static_cast<std::size_t>(i)];
+      const std::int32_t next = facet.neighbours[static_cast<std::size_t>(i)];
+      surface.neighbours[at] = next >= 0 ? index[static_cast<std::size_t>(next)] : -1;
+      surface.normals[at] = facet.normal[static_cast<std::size_t>(i)];
+    }
+    double lowest = INFINITY;
+    for (const std::int32_t v : facet.vertices) lowest = std::min(lowest, dot<D>(facet.normal.data(), point(v)));
+    if (lowest >= facet.offset - eps_ && lowest > eps_) continue;
+    Points simplex(D, D);
+    for (int i = 0; i < D; ++i) simplex.col(i) = Eigen::Map<const Eigen::VectorXd>(point(facet.vertices[static_cast<std::size_t>(i)]), D);
+    const MinNormResult nearest = min_norm_point(simplex);
+    if (nearest.status != Status::ok || nearest.separating.size() != D) continue;
+    for (int i = 0; i < D; ++i) surface.normals[at - D + static_cast<std::size_t>(i)] = nearest.separating(i);
+  }
 }
 
 template <int D>

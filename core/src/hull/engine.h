@@ -71,6 +71,7 @@ struct EngineOutput {
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;   ///< filled when Options::keep_hull
+  Surface surface;           ///< inside: the final (partial) hull, for certify()
 };
 
 template <int D>
@@ -123,6 +124,7 @@ class Engine final : public PartialHull {
   void queue_if_outside(std::int32_t slot);
   [[nodiscard]] Facet export_facet(std::int32_t slot) const;
   [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
+  void export_surface(Surface& surface) const;
   /// The rounding in a facet's offset (engine.cpp); `tight` false: a cheap upper bound on it.
   [[nodiscard]] double nearest_error(std::int32_t slot, bool tight = true) const;
   [[nodiscard]] double reach(std::int32_t slot);
