@@ -17,6 +17,20 @@ std::string number(double x) {
   return buffer;
 }
 
+// Whether the exact quality, sign * sqrt(squared), is at least (at_least) or at most the double b.
+bool exact_beyond(int sign, const mpq_class& squared, double b, bool at_least) {
+  if (std::isinf(b)) return at_least ? b < 0 : b > 0;
+  const mpq_class b_squared = detail::to_rational(b) * detail::to_rational(b);
+  if (at_least) {  // sign sqrt(r) >= b
+    if (sign > 0) return b <= 0 || squared >= b_squared;
+    if (sign == 0) return b <= 0;
+    return b < 0 && squared <= b_squared;
+  }
+  if (sign > 0) return b > 0 && squared <= b_squared;  // sign sqrt(r) <= b
+  if (sign == 0) return b >= 0;
+  return b >= 0 || squared >= b_squared;
+}
+
 }  // namespace
 
 Agreement compare(const Points& points, const Result& claim, const ExactResult& exact, const VerifyOptions& options) {
@@ -67,6 +81,12 @@ Agreement compare(const Points& points, const Result& claim, const ExactResult& 
     }
     if (!(agreement.error <= claim.error_bound)) {
       fail(Failure::bound_exceeded, text + " > error_bound " + number(claim.error_bound));
+    }
+    if (std::isnan(claim.lower_bound) || std::isnan(claim.upper_bound) ||
+        !exact_beyond(exact.sign, squared, claim.lower_bound, true) ||
+        !exact_beyond(exact.sign, squared, claim.upper_bound, false)) {
+      fail(Failure::bracket_excludes_exact, "exact " + number(exact.quality) + " outside the proved bracket [" +
+                                                number(claim.lower_bound) + ", " + number(claim.upper_bound) + "]");
     }
   } catch (const std::exception& error) {
     fail(Failure::status_mismatch, std::string("oracle: internal error: ") + error.what());

@@ -21,9 +21,9 @@ using EpickKernel = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
 using Point = EpickKernel::Point_d;
 
 // The index's hash: of the coordinates at the address, not of the address. std::hash of a pointer
-// is the pointer, so the buckets, and how far each lookup walks its chain, changed with ASLR from
-// run to run; the fuzz targets' coverage then differed for the same input, and the gate's smoke
-// (-seed=1 -runs=200) went a different way each run. Equality stays the address's.
+// is the pointer, so the buckets, and how far each lookup walks its chain, would change with ASLR
+// from run to run, and so would the fuzz targets' coverage for the same input, which a
+// deterministic smoke (-seed=1 -runs=200) needs to be the same. Equality stays the address's.
 struct CoordinateHash {
   int d{0};
   std::size_t operator()(const void* key) const {

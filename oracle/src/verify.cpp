@@ -491,7 +491,9 @@ class Checker {
           verdict_.upper_bound = -detail::sqrt_directed(lower2, false);
         }
       }
-      if (!refined) {
+      // A distance within the tolerance owes no decision, and its witness need only show the
+      // origin within the tolerance of conv(P), as for a zero claim.
+      if (!refined && claimed > tolerance_) {
         fail(Failure::witness_not_optimal, "Wolfe's criterion fails: the witness is " +
                                                number(detail::sqrt_nearest(gap2)) + " from optimal (tolerance " +
                                                number(verdict_.tolerance) + ")");
@@ -534,10 +536,8 @@ class Checker {
     }
     if (witness_plane_supports_zero()) return;
     // Any unit normal n gives Q <= max_j n.p_j, supporting or not (a ball of radius Q in conv(P)
-    // reaches that far along n; outside, the nearest point z* has n.z* >= -|z*|): a facet whose
-    // set-aside points lay 3.8e-7 s beyond it still bounded a zero claim at 1.2e103 (session 6,
-    // corpus/quality_diff/regression-refined-plane-hull-2.bin, whose hull is valid since session
-    // 8; tested on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints).
+    // reaches that far along n; outside, the nearest point z* has n.z* >= -|z*|): a facet with
+    // points 3.8e-7 s beyond it still bounds a zero claim (Verify.ZeroClaimFacetNeedNotSupportThePoints).
     const ClaimPlane plane = claim_plane(false);
     if (!plane.valid) return;
     verdict_.certificate = "facet";
@@ -649,6 +649,7 @@ std::string_view to_string(Failure failure) {
     case Failure::no_separating_hyperplane: return "no_separating_hyperplane";
     case Failure::quality_mismatch: return "quality_mismatch";
     case Failure::decision_mismatch: return "decision_mismatch";
+    case Failure::bracket_excludes_exact: return "bracket_excludes_exact";
   }
   return "unknown";
 }

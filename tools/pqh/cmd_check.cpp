@@ -55,6 +55,7 @@ nlohmann::json core_json(const Result& result) {
 struct CheckOutcome {
   bool agree{true};
   bool rejected{false};
+  bool certified{false};  ///< the core's certify() proved a bracket within the band
   double error_over_scale{0.0};
 };
 
@@ -62,6 +63,7 @@ struct FamilyRow {
   int cases{0};
   int agree{0};
   int rejected{0};
+  int certified{0};
   double worst{0.0};
 };
 
@@ -87,6 +89,7 @@ CheckOutcome check_points(const std::string& name, const std::string& family, co
   CheckOutcome outcome;
   outcome.agree = verdict.ok && agreement.agree;
   outcome.rejected = exact.status == Status::invalid_input && core.status == Status::invalid_input;
+  outcome.certified = core.certified;
   outcome.error_over_scale = agreement.scale > 0.0 ? agreement.error / agreement.scale : agreement.error;
   nlohmann::json json;
   json["file"] = name;
@@ -125,16 +128,20 @@ std::vector<fs::path> files_under(const fs::path& root) {
 }
 
 void print_table(const std::map<std::string, FamilyRow>& table) {
-  std::fprintf(stderr, "%-28s %7s %7s %9s %18s\n", "family", "cases", "agree", "rejected", "max |error|/scale");
+  std::fprintf(stderr, "%-28s %7s %7s %9s %18s %9s\n", "family", "cases", "agree", "rejected", "max |error|/scale",
+               "certified");
   FamilyRow total;
   for (const auto& [family, row] : table) {
-    std::fprintf(stderr, "%-28s %7d %7d %9d %18.3g\n", family.c_str(), row.cases, row.agree, row.rejected, row.worst);
+    std::fprintf(stderr, "%-28s %7d %7d %9d %18.3g %9d\n", family.c_str(), row.cases, row.agree, row.rejected, row.worst,
+                 row.certified);
     total.cases += row.cases;
     total.agree += row.agree;
     total.rejected += row.rejected;
+    total.certified += row.certified;
     total.worst = std::max(total.worst, row.worst);
   }
-  std::fprintf(stderr, "%-28s %7d %7d %9d %18.3g\n", "total", total.cases, total.agree, total.rejected, total.worst);
+  std::fprintf(stderr, "%-28s %7d %7d %9d %18.3g %9d\n", "total", total.cases, total.agree, total.rejected, total.worst,
+               total.certified);
 }
 
 }  // namespace
@@ -169,6 +176,7 @@ void add_check(CLI::App& app, int& exit_code) {
           }
           row.agree += outcome.agree ? 1 : 0;
           row.rejected += outcome.rejected ? 1 : 0;
+          row.certified += outcome.certified ? 1 : 0;
           row.worst = std::max(row.worst, outcome.error_over_scale);
           if (!outcome.agree) exit_code = kExitDisagree;
         }

@@ -91,6 +91,7 @@ enum class Failure {
   no_separating_hyperplane,  ///< "not force closure" claimed, but no (near-)separating plane found
   quality_mismatch,          ///< |quality - exact quality| > tolerance (DESIGN.md agreement rule)
   decision_mismatch,         ///< force_closure differs from the exact sign while |exact| > tolerance
+  bracket_excludes_exact,    ///< the exact quality lies outside [lower_bound, upper_bound]: certify() lied
 };
 
 /// The snake_case name of a failure, e.g. "facet_not_supporting".
@@ -160,13 +161,15 @@ Verdict verify(const Points& points, const Result& claim, const VerifyOptions& o
 struct Agreement {
   bool agree{true};
   std::vector<Finding> findings;  ///< status_mismatch, core_failed, quality_mismatch,
-                                  ///< decision_mismatch, bound_exceeded
+                                  ///< decision_mismatch, bound_exceeded, bracket_excludes_exact
   double error{0.0};              ///< |quality - exact quality|, rounded up
   double scale{0.0};              ///< s = max |p_ij|
   double tolerance{0.0};          ///< agreement_factor * s
 };
 
-/// Compares a claim with the exact result of the same points.
+/// Compares a claim with the exact result of the same points: DESIGN.md's agreement rule, the
+/// claim's error_bound, and its proved bracket lower_bound <= exact Q <= upper_bound (decided
+/// exactly, from the exact squared distance).
 Agreement compare(const Points& points, const Result& claim, const ExactResult& exact,
                   const VerifyOptions& options = {});
 
