@@ -42,8 +42,8 @@ std::string number(double value) {
 // (the gradient of its barycentric coordinate), and vertex 0's is 1 / |the sum of those rows|.
 // 0 for a degenerate simplex. The smallest |R_kk| of one order is not it: |R_kk| is a vertex's
 // distance from the span of the edges before it, never less than its height over all the others,
-// and at the facets the campaign files of sessions 9 and 10 (below) flagged it was 1.05 to 9.2
-// times the thinnest height.
+// and at the facets of tests/regressions/thin_height_test.cpp it is 1.05 to 9.2 times the
+// thinnest height.
 double thinnest_height(const Eigen::HouseholderQR<Eigen::MatrixXd>& qr) {
   const Eigen::Index m = qr.matrixQR().cols();
   const auto r = qr.matrixQR().topRows(m);
@@ -63,8 +63,8 @@ double thinnest_height(const Eigen::HouseholderQR<Eigen::MatrixXd>& qr) {
 // facet on a nudged 4 x 4 grasp (0.054 beyond at a tolerance of 0.049 with lever L,
 // corpus/quality_diff/regression-nudged-4x4-grasp.bin), whose answer is exact. The height is the
 // simplex's, not the smallest |R_kk| of the vertex order the facet lists, which overstates it:
-// eight files of sessions 9 and 10 (tests/regressions/thin_height_test.cpp) ended 1.003 to 3.1
-// times that tolerance beyond facets, within it with the true height.
+// with that, the eight hulls of tests/regressions/thin_height_test.cpp lie 1.003 to 3.1 times the
+// tolerance beyond facets; with the true height, within it.
 class FacetTolerance {
  public:
   FacetTolerance() = default;
