@@ -126,8 +126,8 @@ TEST(CheckHull, FindsALemma2Violation) {
 
 // A facet's tolerance takes its simplex's thinnest height, whatever order its vertices are
 // listed in. Facet ABC is 1e-9 thin at C (C lies 1e-9 off AB, 1e-3 from A). Listed from C, the
-// smallest |R_kk| of its edges is about 1e-6, a thousand times the height, and the old check
-// flagged its vertices 1e-7 off its hyperplane in that order only (session 10's folds,
+// smallest |R_kk| of its edges is about 1e-6, a thousand times the height, and a check built on it
+// would flag its vertices 1e-7 off its hyperplane in that order only (the folds of
 // tests/regressions/thin_height_test.cpp). 1e-2 off is a defect in every order.
 TEST(CheckHull, FacetToleranceIsTheSameInEveryVertexOrder) {
   Points points(3, 4);

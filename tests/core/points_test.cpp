@@ -154,8 +154,8 @@ TEST(WriteQhull, GraspWrenchesRoundTripBitForBit) {
 namespace pqh {
 namespace {
 
-// Found by the parse fuzzer (corpus/parse/regression-count-overflow.txt): a 19-digit count
-// overflowed int64 while it was being read (UBSan: signed integer overflow in parse_count).
+// The parse fuzzer's input corpus/parse/regression-count-overflow.txt: a 19-digit count must not
+// overflow int64 while it is read (UBSan would report a signed overflow in parse_count).
 TEST(ParseQhullRegression, NineteenDigitCountDoesNotOverflow) {
   const PointFile file = parse_qhull("6\n9999999994999999997\n77777777777\t7\n1\n");
   EXPECT_EQ(file.outcome.status, Status::invalid_input);

@@ -260,11 +260,10 @@ TEST(Verify, FailureNamesAreSnakeCase) {
 
 // A zero claim's facet bounds Q from above by offset + violation whether or not it supports the
 // points (any unit normal does). Here the facet through (-1, c) and (1, c), c = 2e-9, has the
-// origin, a vertex, c beyond it: twice the tolerance (1e-9 s), and Q = 0 exactly. verify() once
-// asked that facet to support the points and failed the right answer. The fuzzer file that found
-// it (a 6-D set at s = 1.2e103, corpus/quality_diff/regression-refined-plane-hull-2.bin)
-// reached this path only through its hull defect, fixed since session 8 (refined planes), so this
-// claim keeps the path tested.
+// origin, a vertex, c beyond it: twice the tolerance (1e-9 s), and Q = 0 exactly. Asking that facet
+// to support the points would fail the right answer. With refined planes no corpus run ends on such
+// a facet (corpus/quality_diff/regression-refined-plane-hull-2.bin reaches it only with QR planes),
+// so this hand-made claim keeps the path tested.
 TEST(Verify, ZeroClaimFacetNeedNotSupportThePoints) {
   Points points(2, 4);
   points << -1.0, 1.0, 0.0, 0.0,

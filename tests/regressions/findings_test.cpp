@@ -1,5 +1,6 @@
-// One test per finding of the fuzzers and the gate, each on its named file in corpus/ (the
-// fuzz_replay_* tests replay the same files through the whole target; these pin down the fix).
+// One test per input the fuzzers and the gate's corpus check turned up, each on its named file in
+// corpus/ (the fuzz_replay_* tests replay the same files through the whole target; these pin down
+// the rule that handles each one).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,10 +21,10 @@
 namespace pqh {
 namespace {
 
-// Found by the gate's corpus check: points within 1e-13 of a cube's surface (`rbox 100 D3 t603
-// W1e-13`). The full hull's nearest facet had a vertex 4.5e-10 above it (a thin facet amplifying
-// a coplanar drop), while the error bound, summed from each rule's own loss, said 8.6e-11. The
-// bound is now measured: the largest height of any point above the nearest facet.
+// Points within 1e-13 of a cube's surface (`rbox 100 D3 t603 W1e-13`, a corpus family file). The
+// full hull's nearest facet has a vertex 4.5e-10 above it (a thin facet amplifying a coplanar drop),
+// while an error bound summed from each rule's own loss would say 8.6e-11. The bound is measured:
+// the largest height of any point above the nearest facet.
 TEST(Regression, ThinShellErrorBoundCoversTheMeasuredError) {
   const PointFile file = parse_qhull(read_file("corpus/families/thin-shell/thin-shell-001.txt"));
   ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
@@ -38,10 +39,10 @@ TEST(Regression, ThinShellErrorBoundCoversTheMeasuredError) {
   }
 }
 
-// Found by quality_diff (6-D) and lemmas (4-D): coordinates from 1e-322 to 3e231. Rounding makes
+// Coordinates from 1e-322 to 3e231 (a 6-D quality_diff input and a 4-D lemmas input). Rounding makes
 // them flat to the core (rank 2 at s = 3e231) while they are exactly full-dimensional, with the
-// origin 2.1 outside in the 6-D case: quality 0, not force closure, is right within 1e-9 s. verify() had no
-// certificate for it (no nearest_facet). The core now hands over the flat's hyperplane and the
+// origin 2.1 outside in the 6-D case: quality 0, not force closure, is right within 1e-9 s. With no
+// nearest_facet there is no facet certificate, so the core hands over the flat's hyperplane and the
 // min-norm witness, and verify() checks the slab they span exactly.
 TEST(Regression, FlatClaimOnExactlyFullDimensionalPointsIsCertified) {
   for (const char* file : {"corpus/quality_diff/regression-flat-claim-on-full-dimensional-points.bin",
@@ -80,11 +81,10 @@ TEST(Regression, SlabCertificateRejectsAWrongHyperplane) {
   EXPECT_EQ(verdict.findings.front().failure, oracle::Failure::no_separating_hyperplane);
 }
 
-// Found by quality_diff (gate run of 2e2fc2a): the cube [-0.5, 0.5]^3 with one coordinate 1 ulp
-// inside. The core's Q = 0.5 was right, but verify() aimed its interior certificate with the
-// centroid's norm in doubles, where the sum cancels to 0 (the exact centroid is 6.9e-18): the trial
-// point -2^k c landed 2^1000 too far, and "no interior certificate" was reported. The centroid now
-// comes from the exact sum.
+// The cube [-0.5, 0.5]^3 with one coordinate 1 ulp inside. The core's Q = 0.5 is right; the centroid's
+// sum cancels to 0 in doubles (the exact centroid is 6.9e-18), so an interior certificate aimed with
+// that norm would put the trial point -2^k c 2^1000 too far and report "no interior certificate".
+// verify() takes the centroid from the exact sum.
 TEST(Regression, InteriorCertificateSurvivesACentroidThatCancelsInDoubles) {
   const Points points = decoded("corpus/quality_diff/regression-centroid-cancels.bin");
   ASSERT_EQ(points.rows(), 3);
@@ -97,10 +97,10 @@ TEST(Regression, InteriorCertificateSurvivesACentroidThatCancelsInDoubles) {
   EXPECT_EQ(verdict.lower_bound, 0.0);
 }
 
-// Found by lemmas (gate run of 2e2fc2a): 2-D points with subnormal coordinates, two of them
-// 1e-317 from the origin. The facet through those two had offset +1e-317 in doubles while the
-// origin lies on or beyond it exactly, so PQH switched (Lemma 1) with the origin not strictly
-// inside. The switch now needs every offset beyond its facet's thickness.
+// 2-D points with subnormal coordinates, two of them 1e-317 from the origin. The facet through those
+// two has offset +1e-317 in doubles while the origin lies on or beyond it exactly, so a switch on the
+// sign alone would apply Lemma 1 with the origin not strictly inside. The switch needs every offset
+// beyond its facet's thickness; this observer checks Lemma 1 exactly at the switch.
 class ExactLemma1 : public Observer {
  public:
   explicit ExactLemma1(const Points& points) : points_(points) {}
@@ -142,10 +142,9 @@ TEST(Regression, Lemma1SwitchNeedsOffsetsBeyondRounding) {
   }
 }
 
-// Found by lemmas (30-minute campaign on 1ddd271): three 2-D points near 5e-315 (subnormal), the
-// origin outside. The distance, scaled back below 2^-1022, was off by one subnormal spacing
-// (4.9e-324) while the error bound had underflowed to 0. A bound below 2^-1022 now adds that
-// spacing.
+// Three 2-D points near 5e-315 (subnormal), the origin outside. The distance, scaled back below
+// 2^-1022, can be off by one subnormal spacing (4.9e-324) while the error bound underflows to 0, so
+// a bound below 2^-1022 adds that spacing.
 TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
   const Points points = decoded("corpus/lemmas/regression-subnormal-error-bound.bin");
   ASSERT_LT(points.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min()) << "the premise: subnormal data";
@@ -159,18 +158,15 @@ TEST(Regression, SubnormalResultsKeepAnHonestErrorBound) {
   }
 }
 
-// Found by quality_diff (30-minute campaign on 1ddd271) and by the gate's CI fuzz smoke
-// (-seed=1 -runs=200 on ed3261c): a 3-contact, 8-edge grasp nudged by 9.3e-10 and a 4-contact,
-// 4-edge grasp nudged by 5.8e-11, the origin 0.354 and 0.110 outside. The first returned
-// numerical_failure (a pinched visible region), then, with the apex set aside, a full hull
-// locally non-convex by 7.8e-2 at a 1e-10-thin facet; the second a ridge concave by 5.2e-12 at a
-// thickness of 4.3e-12, and a neighbour's far vertex 0.054 beyond a thin facet, which check_hull()
-// measured with the wrong lever. A cone that would be concave beyond its facets' thickness, where
-// absorbing cannot repair it, now sets its apex aside (Engine::absorb_for_convexity), and
-// check_hull() measures a thin facet's tilt with the checked point's own lever. Both hulls are
-// now convex and every answer exact.
-// Since session 9 (refined thin facets are built, not absorbed) neither file sets an apex aside;
-// the set-aside is tested on regression-point-beyond-horizon-facet.bin, whose cones still dent.
+// A 3-contact, 8-edge grasp nudged by 9.3e-10 and a 4-contact, 4-edge grasp nudged by 5.8e-11, the
+// origin 0.354 and 0.110 outside. Without the repairs the first pinches its visible region
+// (numerical_failure) or, with the apex set aside, leaves a full hull locally non-convex by 7.8e-2 at
+// a 1e-10-thin facet; the second has a ridge concave by 5.2e-12 at a thickness of 4.3e-12 and a
+// neighbour's far vertex 0.054 beyond a thin facet, which check_hull() must measure with the checked
+// point's own lever. A cone that would be concave beyond its facets' thickness, where absorbing cannot
+// repair it, sets its apex aside (Engine::absorb_for_convexity); both hulls are convex and every
+// answer exact. With refined thin facets built, neither grasp sets an apex aside; the set-aside is
+// tested on regression-point-beyond-horizon-facet.bin, whose cones dent.
 TEST(Regression, DentedConeSetsTheApexAside) {
   for (const auto& [file, sets_aside] : {std::pair{"corpus/quality_diff/regression-pinched-horizon.bin", false},
                                          std::pair{"corpus/quality_diff/regression-nudged-4x4-grasp.bin", false},
@@ -207,10 +203,9 @@ TEST(Regression, DentedConeSetsTheApexAside) {
   }
 }
 
-// Found by quality_diff (60 s, -seed=4740, on 4740f6c): points at s ~ 1e-319, where 1e-9 s is 0 in
-// doubles. The core's answer was one subnormal spacing (4.9e-324) from the exact one, within its
-// own bound, and compare() and verify() demanded an error of 0. Their tolerance is now at least
-// one spacing, the resolution of any double answer.
+// Points at s ~ 1e-319, where 1e-9 s is 0 in doubles. The core's answer is one subnormal spacing
+// (4.9e-324) from the exact one, within its own bound; compare() and verify() take a tolerance of at
+// least one spacing, the resolution of any double answer, instead of demanding an error of 0.
 TEST(Regression, SubnormalScaleAgreementKeepsOneSpacing) {
   const Points points = decoded("corpus/quality_diff/regression-subnormal-agreement.bin");
   ASSERT_GT(points.cwiseAbs().maxCoeff(), 0.0);
@@ -226,11 +221,10 @@ TEST(Regression, SubnormalScaleAgreementKeepsOneSpacing) {
   }
 }
 
-// Found by lemmas (60 s runs, -seed=20261216 on d0b1a68 and -seed=44 on 0044ae0): 8 points in 3-D,
-// point-symmetric with collinear triples through the centre, whose nearest face holds five points
-// and two more lie within 1e-9 of it. Wolfe's algorithm stopped when a major cycle no longer
-// lowered |x|^2 in doubles (the decrease is about gap^2), with a certified width of 2.4e-9 s, and
-// verify() rejected the witness (its tolerance is 1e-9 s). Steps that keep |x|^2 are now taken up to
+// 8 points in 3-D, point-symmetric with collinear triples through the centre, whose nearest face
+// holds five points and two more lie within 1e-9 of it. A major cycle can fail to lower |x|^2 in
+// doubles (the decrease is about gap^2); stopping there leaves a certified width of 2.4e-9 s, and
+// verify() rejects the witness (its tolerance is 1e-9 s). Steps that keep |x|^2 are taken up to
 // d + 1 in a row, keeping the narrowest certificate: both sets reach the exact support.
 TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
   for (const char* file : {"corpus/lemmas/regression-wolfe-stall-certificate.bin",
@@ -255,14 +249,13 @@ TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
   }
 }
 
-// Found by quality_diff (60 s runs on d0b1a68 and 0044ae0): a cluster within 1 of the origin plus
-// one point at 3.4e8, and 8 subnormal points of which one is 1e9 times further out than the rest.
-// Every facet of such a needle-shaped hull is thin next to degenerate_height (1e-7 s), so the
-// first expansion absorbed all the facets of the initial simplex, found no horizon and returned
-// numerical_failure. Absorption now always leaves one facet outside the visible region.
-// The subnormal set lies within 9.9e-323 (14 eps) of the plane y = 0, so since session 13 it
-// ends as a flat set's by default (Options::orientation_factor: the simplex's inradius is 3.5 eps);
-// the absorption repair it once needed is checked with that rule off.
+// A cluster within 1 of the origin plus one point at 3.4e8, and 8 subnormal points of which one is
+// 1e9 times further out than the rest. Every facet of such a needle-shaped hull is thin next to
+// degenerate_height (1e-7 s), so the first expansion could absorb all the facets of the initial
+// simplex and find no horizon (numerical_failure). Absorption always leaves one facet outside the
+// visible region. The subnormal set lies within 9.9e-323 (14 eps) of the plane y = 0, so by default
+// it ends as a flat set's (Options::orientation_factor: the simplex's inradius is 3.5 eps); the
+// absorption repair is checked with that rule off.
 TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   const char* needle = "corpus/quality_diff/regression-needle-no-horizon.bin";
   ASSERT_EQ(decoded(needle).rows(), 3);
@@ -281,12 +274,10 @@ TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   expect_exact_and_certified(points, exact, engine_only);
 }
 
-// Found by quality_diff and lemmas (60 s runs, -seeds 16001, 16011 and 16012, session 4):
-// cross-polytopes of radius 0.5 or 1/32 with one vertex nudged by 2e-289 or by 4.9e-324 (the least
-// subnormal). The centroid, 1.7e-290, squared to 0 in Eigen's norm(); 4.9e-324 over n is below
-// every double, and radius / |c| overflowed. Either way verify() aimed its interior point
-// -2^k c far outside conv(P) and found no certificate for a right answer. |c| and the step are now
-// taken as powers of two from the exact sum.
+// Cross-polytopes of radius 0.5 or 1/32 with one vertex nudged by 2e-289 or by 4.9e-324 (the least
+// subnormal). The centroid, 1.7e-290, squares to 0 in Eigen's norm(); 4.9e-324 over n is below every
+// double, and radius / |c| overflows. Either way an interior point -2^k c aimed in doubles lands far
+// outside conv(P), so verify() takes |c| and the step as powers of two from the exact sum.
 TEST(Regression, TinyCentroidStillGivesAnInteriorCertificate) {
   for (const char* file : {"corpus/quality_diff/regression-tiny-centroid-norm.bin",
                            "corpus/quality_diff/regression-subnormal-centroid.bin",
@@ -309,13 +300,12 @@ TEST(Regression, TinyCentroidStillGivesAnInteriorCertificate) {
   }
 }
 
-// Found by lemmas (60 s, -seed=16002, session 4): 9 points at 1.2e103 whose differences are 1e-6
-// of that, and 3 within 1e-2 of the origin; the exact Q is -1.3e-3, 0 within 1e-9 s. The core
-// answered 0, but its nearest facet, thick at that conditioning, sits 1.2e96 (1e-7 s) from
-// supporting the points, so verify() had no certificate, and the error bound (1.3e89, Wolfe's
-// alone) did not cover the hull's side. A zero claim is now proved by its witness's plane when
-// that supports the points within t, and the bound of an unseparated outside run adds the
-// nearest facet's offset plus its reach.
+// 9 points at 1.2e103 whose differences are 1e-6 of that, and 3 within 1e-2 of the origin; the exact Q
+// is -1.3e-3, 0 within 1e-9 s. The core answers 0, but a nearest facet thick at that conditioning
+// sits 1.2e96 (1e-7 s) from supporting the points, so the facet certificate cannot prove the claim,
+// and Wolfe's bound alone (1.3e89) does not cover the hull's side. A zero claim is proved by its
+// witness's plane when that supports the points within t, and the bound of an unseparated outside
+// run adds the nearest facet's offset plus its reach.
 TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
   const Points points = decoded("corpus/lemmas/regression-zero-claim-witness-plane.bin");
   const double s = points.cwiseAbs().maxCoeff();
@@ -335,10 +325,8 @@ TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
     EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
     EXPECT_EQ(verdict.certificate, "witness-plane") << to_string(algorithm);
     // The bound covers the hull's side: the nearest facet's plane, moved out to support every
-    // point, is that far from the origin. In session 5 that facet was refitted (hull/refit.h) into
-    // a merged facet whose plane supports the points within t, where the thick one was 1e-7 s off;
-    // since session 7 the run's own facet does (the dent rule of absorb_for_convexity absorbs the
-    // facets that tilted it).
+    // point, is that far from the origin. The run's own facet supports the points within t (the
+    // dent rule of absorb_for_convexity absorbs the facets that would tilt it).
     double reach = 0.0;
     for (Eigen::Index j = 0; j < points.cols(); ++j) {
       reach = std::max(reach, result.nearest_normal.dot(points.col(j)) - result.nearest_offset);
@@ -348,11 +336,10 @@ TEST(Regression, ZeroClaimIsProvedByTheWitnessPlane) {
   }
 }
 
-// Found by quality_diff (60 s, -seed=16021, session 4): 20 points of a 3-D disc 5.6e-12 below the
-// origin, the exact Q -4.1e-12. Every algorithm returned the exact support, but the witness x* in
-// doubles, 4e-12 long, carries a direction error of about u s / |x*|, and verify()'s Wolfe test
-// through x* itself fell 2.9e-7 short of optimal. verify() now settles such a witness by exact
-// Wolfe from its support ("witness+exact-wolfe").
+// 20 points of a 3-D disc 5.6e-12 below the origin, the exact Q -4.1e-12. Every algorithm returns the
+// exact support, but the witness x* in doubles, 4e-12 long, carries a direction error of about
+// u s / |x*|, and a Wolfe test through x* itself falls 2.9e-7 short of optimal. verify() settles such
+// a witness by exact Wolfe from its support ("witness+exact-wolfe").
 TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
   const Points points = decoded("corpus/quality_diff/regression-witness-direction.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -368,19 +355,15 @@ TEST(Regression, ShortWitnessIsSettledByExactWolfe) {
   }
 }
 
-// Found by the 30-minute campaign of session 4 (lemmas and quality_diff, -seed=1216): point sets
-// mixing a unit-scale cluster with points at 1e13 (and, in the second, at 1e140), the exact Q 0
-// within 1e-9 s. The core answered 0, right, but verify() compared the claim with the nearest
-// facet's offset (-0.53 in the first: a thick facet 0.93 from supporting) and called the 0.53
-// difference a bound the core exceeded. A facet proves only Q <= offset + violation; verify() now
-// checks the claim against that.
+// Point sets mixing a unit-scale cluster with points at 1e13 (and, in the second, at 1e140), the
+// exact Q 0 within 1e-9 s. The core answers 0, right, while the nearest facet's offset is -0.53 in
+// the first (a thick facet 0.93 from supporting): comparing the claim with that offset would call
+// the 0.53 difference a bound the core exceeded. A facet proves only Q <= offset + violation, and
+// verify() checks the claim against that.
 TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
-  // The third (a 60 s quality_diff run, -seed=18001, session 6; 6-D at s = 1.2e103, the exact Q
-  // -0.158): the facet's set-aside points lie 3.8e-7 s beyond it, and verify() failed the claim
-  // for a facet that does not support the points, though offset + violation still bounds Q. Its
-  // hull's lost vertex was fixed in session 8 (the refined planes of hull/refined_plane.h), and the
-  // file moved from corpus/open-findings/; verify()'s path for a facet that does not support the
-  // points is tested on a hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints.
+  // A facet that does not support the points (offset + violation still bounds Q) is tested on a
+  // hand-made claim, Verify.ZeroClaimFacetNeedNotSupportThePoints: with refined planes no corpus
+  // run ends on such a facet.
   for (const char* file : {"corpus/lemmas/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-zero-claim-facet-bracket.bin",
                            "corpus/quality_diff/regression-refined-plane-hull-2.bin"}) {
@@ -401,11 +384,10 @@ TEST(Regression, ZeroClaimFacetBoundsQFromAboveOnly) {
   }
 }
 
-// Found by the 30-minute campaign of session 4 (quality_diff, -seed=1216): 7 points within 0.6 of
-// the origin and one at 1.07e9, the exact Q 0.0164. Every engine algorithm answered 0.0297 (within
-// 1e-9 s) with an error bound of 9e-5: the bound lied. The inside bound counted only the nearest
-// facet's rounding, while the needle facets through the far point carry offsets uncertain by far
-// more. It now counts every facet's (Engine::shortfall).
+// 7 points within 0.6 of the origin and one at 1.07e9, the exact Q 0.0164. Counting only the nearest
+// facet's rounding, every engine algorithm would answer 0.0297 (within 1e-9 s) with an error bound of
+// 9e-5, a bound that lies: the needle facets through the far point carry offsets uncertain by far
+// more. The inside bound counts every facet's (Engine::shortfall).
 TEST(Regression, InsideBoundCountsEveryFacetsRounding) {
   const Points points = decoded("corpus/quality_diff/regression-needle-facet-shortfall.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -420,11 +402,11 @@ TEST(Regression, InsideBoundCountsEveryFacetsRounding) {
   }
 }
 
-// Found by lemmas (60 s, -seed=16032, session 4): 3 points in 3-D, one at 6e147 along z, two (a
-// duplicate) at 3.8e154 along y. Wolfe's minor cycle dropped the 2.6e-14 weight that moves the
-// first point to the min-norm point, the corral's own direction certified nothing, the bound equalled
-// the distance, and every algorithm answered 0 against the exact -6.0e147 (160 times the
-// tolerance). The certificate now also tries the undropped affine minimiser's direction.
+// 3 points in 3-D, one at 6e147 along z, two (a duplicate) at 3.8e154 along y. Wolfe's minor cycle
+// drops the 2.6e-14 weight that moves the first point to the min-norm point, and the corral's own
+// direction certifies nothing: the bound would equal the distance and every algorithm answer 0
+// against the exact -6.0e147 (160 times the tolerance). The certificate also tries the undropped
+// affine minimiser's direction.
 TEST(Regression, DroppedWeightStillGivesACertificate) {
   const Points points = decoded("corpus/lemmas/regression-wolfe-dropped-weight.bin");
   const double s = points.cwiseAbs().maxCoeff();
@@ -443,14 +425,13 @@ TEST(Regression, DroppedWeightStillGivesACertificate) {
   }
 }
 
-// Found by quality_diff (60 s, session 4; listed as "subnormal scale 4"): 5 points in 5-D, flat
-// (the first coordinate is 0), one at s = 3e-310 along y and four within 1e-7 s of the origin.
-// Wolfe's first corral is the nearest point; the far point and a near one tie as most opposed
-// (both dots are exactly 0), the far one enters with a weight of 9e-15, below weight_tolerance,
-// and is dropped again, d + 1 times: the bound stayed the whole distance and every algorithm
-// answered 0 against the exact -8.8e-8 s. A point whose step leaves the corral as it was is now
-// refused until the corral changes. Scaled up by 2^1000 the same failure happened: it is the fine
-// features, not the subnormals.
+// 5 points in 5-D, flat (the first coordinate is 0), one at s = 3e-310 along y and four within
+// 1e-7 s of the origin. Wolfe's first corral is the nearest point; the far point and a near one tie
+// as most opposed (both dots are exactly 0), and the far one enters with a weight of 9e-15, below
+// weight_tolerance, and is dropped again. Taking it d + 1 times would leave the bound the whole
+// distance and the answer 0 against the exact -8.8e-8 s, so a point whose step leaves the corral as
+// it was is refused until the corral changes. Scaled up by 2^1000 the set behaves the same: it is
+// the fine features, not the subnormals.
 TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
   const std::string file = "corpus/quality_diff/regression-wolfe-refused-point.bin";
   const Points points = decoded(file);
@@ -458,11 +439,10 @@ TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
   expect_sharp_wolfe(file, 1e-9, "the bound had equalled the distance");
 }
 
-// Found by lemmas (campaign, session 4; listed as "subnormal scale 3"): 6 points within 1e-7 s of
-// each other and one at s = 2.3e-305. The hull engine cannot resolve features below
-// degenerate_height (1e-7 s), so it ended inside at 1.8e-7 s with an honest bound of 3e-4 s and
-// answered 0, while the origin is 2e-7 s outside. When an inside bound leaves the sign open, Wolfe's
-// min-norm point now settles it whenever its own bracket excludes 0.
+// 6 points within 1e-7 s of each other and one at s = 2.3e-305. The hull engine cannot resolve
+// features below degenerate_height (1e-7 s), so it ends inside at 1.8e-7 s with an honest bound of
+// 3e-4 s, while the origin is 2e-7 s outside. When an inside bound leaves the sign open, Wolfe's
+// min-norm point settles it whenever its own bracket excludes 0.
 TEST(Regression, WideInsideBoundIsSettledByTheMinNormPoint) {
   const Points points = decoded("corpus/lemmas/regression-wide-inside-bound.bin");
   const double s = points.cwiseAbs().maxCoeff();
@@ -474,12 +454,11 @@ TEST(Regression, WideInsideBoundIsSettledByTheMinNormPoint) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by lemmas (60 s, -seed=16042, session 4): 8 points in 3-D, flat, point-symmetric with
-// collinear triples. Wolfe stopped on an edge {0, 6} whose affine minimiser sits 4e-8 along the
-// face from the min-norm point of the triangle {0, 5, 6}; the distance was exact (second order)
-// and the core's certificate 5e-14 wide, but verify()'s Wolfe test through x* found a gap of
-// 3.6e-8 against 1.9e-8 (first order). The triangle's minimiser had been rejected for a |x|^2
-// one ulp larger; it is now taken whenever its certificate is narrower, as any point of conv(P)
+// 8 points in 3-D, flat, point-symmetric with collinear triples. Wolfe stops on an edge {0, 6} whose
+// affine minimiser sits 4e-8 along the face from the min-norm point of the triangle {0, 5, 6}; the
+// distance is exact (second order) and the core's certificate 5e-14 wide, but verify()'s Wolfe test
+// through x* finds a gap of 3.6e-8 against 1.9e-8 (first order). The triangle's minimiser, though
+// its |x|^2 is one ulp larger, is taken whenever its certificate is narrower, as any point of conv(P)
 // gives a valid bracket.
 TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
   const Points points = decoded("corpus/lemmas/regression-witness-off-along-face.bin");
@@ -491,16 +470,13 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by lemmas (60 s, -seed=16022, session 4, and the campaign): 4-D cubes +-0.5 with a
-// duplicate vertex and nudged ones (3.6e-12, 7.5e-9). A facet built over four nearly coplanar
-// points of a face was thick (0.077) and tilted, a point 1.3e-8 beyond it, and its offset
-// 0.4999999869 was every algorithm's answer against the exact 0.5: 26 times the 1e-9 s contract,
-// though within the honest bound. The Lemma 2 facet, when a point lies beyond it, is now refitted
-// through its coplanar cloud (hull/refit.h) and reported as a merged facet.
-// Since session 8 the first file needs no refit: the thick facet's plane is refined
-// (hull/refined_plane.h), its thickness falls to about eps, and the run takes the point beyond it.
-// Since session 9 the second needs none either (a refined thin facet is built, not absorbed). The
-// refit's merged facet is tested by RefitEndsOnAMergedFacet below.
+// 4-D cubes +-0.5 with a duplicate vertex and nudged ones (3.6e-12, 7.5e-9). With QR planes alone, a
+// facet built over four nearly coplanar points of a face is thick (0.077) and tilted, a point 1.3e-8
+// beyond it, and its offset 0.4999999869 against the exact 0.5 is 26 times the 1e-9 s contract,
+// though within the honest bound. A Lemma 2 facet with a point beyond it is refitted through its
+// coplanar cloud (hull/refit.h) and reported as a merged facet. On these files the thick facet's
+// plane is refined (hull/refined_plane.h) and a refined thin facet is built, so neither needs the
+// refit; the refit's merged facet is tested by RefitEndsOnAMergedFacet below.
 TEST(Regression, ThickNearestFacetIsRefitted) {
   for (const auto& [file, merged] : {std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin", false},
                                      std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", false}}) {
@@ -519,7 +495,7 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
   }
 }
 
-// The refit's merged facet, on a file whose run still ends on one: 6-D, 24 points, s = 1.2e103
+// The refit's merged facet, on a file whose run ends on one: 6-D, 24 points, s = 1.2e103
 // (see HullRegression.PointBeyondAFacetAcrossTheHorizonIsKept); the nearest facet has 17 vertices.
 TEST(Regression, RefitEndsOnAMergedFacet) {
   const Points points = decoded("corpus/quality_diff/regression-point-beyond-horizon-facet.bin");
@@ -533,26 +509,21 @@ TEST(Regression, RefitEndsOnAMergedFacet) {
   expect_exact_and_certified(points, exact);
 }
 
-// The refit in the other cases it was found to fix, each a point 1e-8 to 1e-7 s beyond the
-// facet the run ended on:
-// - quality_diff (campaign, session 4): 11 points in 3-D at s = 3e197, four of them equal; the
-//   origin 5.6e-8 s inside. The run's facet {8, 0, 6} had lost point 7 within its thickness; the
-//   true facet {6, 7, 8} is among the refit's candidates (verify() had found the point 1.5e-8 s
-//   beyond the claimed facet).
-// - lemmas (campaign, session 4), s = 4.4e-308: the origin is input point 0, so Q = 0 exactly,
-//   and the outside run's facet was 2.9e-8 s from supporting: no certificate for the 0.
-// - lemmas (campaign, session 4), s = 32: the exact Q is 3.6e-15, the run's facet 1e-8 s from
-//   supporting, so the 0 had no certificate either.
-// - lemmas (60 s, -seed=17011, session 5), 6-D, s = 1.2e103, two points near the origin: the
-//   refitted plane (U = 0 within 1e-106 s) touched the points at the run's own vertices only, and
-//   the refit was dropped for want of another point on it; a merged facet now lists its cloud.
-// Since session 7 the first two need no refit: the first file's run keeps point 7
-// (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before
-// the run ends), and the second's absorbs the horizon facet its apex lies above where the cone
-// would be concave (absorb_for_convexity), so each run's own facet is the true one. Since
-// session 8 the other two need none either: their thin facets' planes are refined
-// (hull/refined_plane.h), so the facet the run ends on supports the points. The refit's merged
-// facet is still tested by ThickNearestFacetIsRefitted's second file.
+// The refit on other inputs with a point 1e-8 to 1e-7 s beyond the facet a run could end on:
+// - 11 points in 3-D at s = 3e197, four of them equal; the origin 5.6e-8 s inside. A facet {8, 0, 6}
+//   can lose point 7 within its thickness; the true facet {6, 7, 8} is among the refit's candidates.
+// - s = 4.4e-308: the origin is input point 0, so Q = 0 exactly, and an outside run's facet can be
+//   2.9e-8 s from supporting: no certificate for the 0.
+// - s = 32: the exact Q is 3.6e-15, a run's facet 1e-8 s from supporting, so the 0 needs another
+//   certificate.
+// - 6-D, s = 1.2e103, two points near the origin: the refitted plane (U = 0 within 1e-106 s) touches
+//   the points at the run's own vertices only, so a merged facet lists its cloud.
+// With the engine's other rules none of these runs needs the refit: the first keeps point 7
+// (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before the
+// run ends), the second absorbs the horizon facet its apex lies above where the cone would be concave
+// (absorb_for_convexity), and the other two refine their thin facets' planes (hull/refined_plane.h),
+// so the facet each run ends on supports the points. The refit's merged facet is tested by
+// RefitEndsOnAMergedFacet.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
                            "corpus/lemmas/regression-refit-origin-on-the-hull.bin",
@@ -565,20 +536,18 @@ TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   }
 }
 
-// Found by lemmas (60 s, -seed=17001, session 5): 8 points in 3-D, point-symmetric with collinear
-// triples (like regression-witness-off-along-face.bin). Wolfe's third step raised |x|^2 by one
-// ulp and ended the run with a certified width of 1.8e-9 (verify()'s Wolfe test: 1.2e-9); the
-// face it would have reached is 3.7e-10 nearer. A rise within the rounding of |x|^2 now counts
-// as a stall.
+// 8 points in 3-D, point-symmetric with collinear triples (like regression-witness-off-along-face.bin).
+// Wolfe's third step raises |x|^2 by one ulp; ending there leaves a certified width of 1.8e-9
+// (verify()'s Wolfe test: 1.2e-9), while the face it would reach is 3.7e-10 nearer. A rise within the
+// rounding of |x|^2 counts as a stall.
 TEST(Regression, WolfeTakesAStepThatRisesWithinRounding) {
   expect_sharp_wolfe("corpus/lemmas/regression-wolfe-rounding-rise.bin", 1e-12, "the run had stopped at 1.8e-9");
 }
 
-// Found by lemmas (60 s, -seed=17021, session 5): 8 points in 3-D at s = 4, the min-norm point
-// (1.9e-6 from the origin) on the triangle {0, 1, 2} with a weight of 9.1e-13 on point 1. Wolfe
-// stopped on the edge {0, 2} (the step to 1 was dropped below weight_tolerance), and the
-// certificate's one probe took point 4, the most opposed to the edge, whose face certified only
-// 2.4e-7 (verify(): 4e-9). The d + 1 most opposed points are now each probed.
+// 8 points in 3-D at s = 4, the min-norm point (1.9e-6 from the origin) on the triangle {0, 1, 2} with
+// a weight of 9.1e-13 on point 1. Wolfe stops on the edge {0, 2} (the step to 1 is dropped below
+// weight_tolerance), and a single probe would take point 4, the most opposed to the edge, whose face
+// certifies only 2.4e-7 (verify(): 4e-9). The d + 1 most opposed points are each probed.
 TEST(Regression, WolfeProbesSeveralOpposedPoints) {
   expect_sharp_wolfe("corpus/lemmas/regression-wolfe-tiny-weight.bin", 1e-12, "the certificate had been 2.4e-7 wide");
 }

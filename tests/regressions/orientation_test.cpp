@@ -8,15 +8,14 @@
 namespace pqh {
 namespace {
 
-// Found by quality_diff (session 12's second 30-minute campaign, -seed=37001). 3-D, 10 points at
-// s = 2.68e154: four within 1e-154 s of the origin, a cluster at -s (1, 1, 1) and two more, every
-// one within 6.4e-14 s (3 eps) of the plane y = z. affine_rank() calls the set full-dimensional and
-// the exact Q is 0 within the tolerance. The initial simplex was 2.5e-14 s thin, its centroid within
-// rounding of the facets through the origin, which orient every later facet; one came out
-// inside-out, the expansion dropped a vertex of the initial simplex (impossible in exact
-// QuickHull), and every algorithm answered 7.2e-6 s with an error bound of 4.3e-14 s. A simplex
-// whose inradius is within Options::orientation_factor eps, over a set that thin, now ends the run
-// as a flat set's: the min-norm point, with the slab's width in the bound.
+// 3-D, 10 points at s = 2.68e154: four within 1e-154 s of the origin, a cluster at -s (1, 1, 1) and
+// two more, every one within 6.4e-14 s (3 eps) of the plane y = z. affine_rank() calls the set
+// full-dimensional and the exact Q is 0 within the tolerance. The initial simplex is 2.5e-14 s thin,
+// its centroid within rounding of the facets through the origin, which orient every later facet; a
+// hull built from it has a facet inside-out, an expansion drops a vertex of the initial simplex
+// (impossible in exact QuickHull), and every algorithm answers 7.2e-6 s with an error bound of
+// 4.3e-14 s. A simplex whose inradius is within Options::orientation_factor eps, over a set that
+// thin, ends the run as a flat set's: the min-norm point, with the slab's width in the bound.
 TEST(OrientationRegression, TooThinToOrientIsFlat) {
   const Points points = decoded("corpus/quality_diff/regression-too-thin-to-orient.bin");
   const double s = points.cwiseAbs().maxCoeff();
@@ -36,7 +35,7 @@ TEST(OrientationRegression, TooThinToOrientIsFlat) {
 
 // Both sides of the rule on a square with two apexes at height +-t over its centre (the origin,
 // so Q is about t). At t = 5e-14 the set is a slab within rounding: the greedy height t is above
-// eps (2.1e-14 here), so the old rule (a height within eps) built a hull, but the inradius is
+// eps (2.1e-14 here), so a rule on the height alone (within eps) would build a hull, but the inradius is
 // below 4 eps, so the run ends as a flat set's with Q 0. At t = 1e-11 the inradius is far beyond
 // 4 eps and the hull is built: force closure, Q as the oracle's.
 TEST(OrientationRegression, OnlyASlabWithinRoundingIsFlat) {

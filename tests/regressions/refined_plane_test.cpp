@@ -1,7 +1,7 @@
-// Findings fixed by refining thin facets' hyperplanes (core/src/hull/refined_plane.h, session 8).
-// Before it, a facet whose simplex was thin (longest edge over thinnest height above ~1e3) kept
-// its QR normal, tilted by about u * edge / height, and a thickness to match: up to 1e-7 s. Points
-// that far beyond the exact facet counted as coplanar, so the hull never took them.
+// Inputs that need thin facets' hyperplanes refined (core/src/hull/refined_plane.h). A facet whose
+// simplex is thin (longest edge over thinnest height above ~1e3) that keeps its QR normal is tilted
+// by about u * edge / height, with a thickness to match: up to 1e-7 s. Points that far beyond the
+// exact facet would count as coplanar, and the hull would never take them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,12 +16,11 @@
 namespace pqh {
 namespace {
 
-// Found by lemmas and quality_diff (session 6's and 7's campaigns, and subnormal-scale-1 from
-// session 5; "below resolution" in corpus/open-findings/): 3-D and 4-D sets, s from 7e-307 to
-// 3e239, exact Q of 1.9e-9 s to 1.1e-8 s, every algorithm answering 0 with a bound of twice Q.
-// The hull of four files was a simplex with a facet whose exact offset was -5e-9 s, with points
-// 1.7e-8 to 3.8e-8 s beyond it inside its thickness; in the fifth (-2) every offset was right but
-// a thin facet's error bound (1e-7 s) put the lower end of the bracket below 0.
+// 3-D and 4-D sets, s from 7e-307 to 3e239, exact Q of 1.9e-9 s to 1.1e-8 s; with QR planes every
+// algorithm answers 0 with a bound of twice Q. The hull of four files is then a simplex with a facet
+// whose exact offset is -5e-9 s, with points 1.7e-8 to 3.8e-8 s beyond it inside its thickness; in
+// the fifth (-2) every offset is right but a thin facet's error bound (1e-7 s) puts the lower end of
+// the bracket below 0.
 TEST(RefinedPlaneRegression, ThinFacetHidesNoPoint) {
   for (const char* file : {"corpus/lemmas/regression-thin-facet-hides-a-point.bin",
                            "corpus/lemmas/regression-thin-facet-hides-a-point-2.bin",
@@ -39,9 +38,8 @@ TEST(RefinedPlaneRegression, ThinFacetHidesNoPoint) {
   }
 }
 
-// Found by lemmas (a 60 s run, -seed=23002, session 7): the exact Q is -4.4e-16 and every answer
-// was 0, but verify()'s facet certificate put Q <= 3.4e-8, beyond its tolerance of 1.6e-8: the
-// thin facet the run ended on was that far from supporting the points.
+// The exact Q is -4.4e-16 and every answer 0; with a QR plane, the thin facet the run ends on is
+// 3.4e-8 from supporting the points, beyond verify()'s facet tolerance of 1.6e-8.
 TEST(RefinedPlaneRegression, ZeroClaimFacetSupportsThePoints) {
   const Points points = decoded("corpus/lemmas/regression-thin-facet-zero-claim.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -49,35 +47,30 @@ TEST(RefinedPlaneRegression, ZeroClaimFacetSupportsThePoints) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by quality_diff (sessions 4 to 7: "hull-fold-8", "zero-claim-lost-vertex",
-// "nudged-grasp-lost-point" and "dent-rule-fold" in corpus/open-findings/), all 6-D: ridges
-// concave by up to 1.85 times check_hull()'s tolerance, points beyond a facet and in no outside
-// set (3.8 times the tolerance in the third file, far more in the second), and in the second
-// facets facing the wrong way; every answer was right. The thin facets' tilted planes misjudged
-// dents and visibility, which the dent rule (absorb_for_convexity) could only partly repair.
+// 6-D sets where thin facets' tilted QR planes misjudge dents and visibility, which the dent rule
+// (absorb_for_convexity) can only partly repair: ridges concave by up to 1.85 times check_hull()'s
+// tolerance, points beyond a facet and in no outside set (3.8 times the tolerance in the third file,
+// far more in the second), and in the second facets facing the wrong way; every answer right.
 TEST(RefinedPlaneRegression, ThinFacetsMakeNoFold) {
   for (const std::string suffix : {"", "-2", "-3", "-4"}) {
     expect_valid_hulls("corpus/quality_diff/regression-refined-plane-hull" + suffix + ".bin");
   }
 }
 
-// Found by quality_diff (a 60 s run, -seed=24001, session 8, on the first version of the refined
-// planes): 20 points in 3-D, a cluster 3e-9 s across and one point at s = 1.8e10. Apex 16 absorbed
-// two needle facets it lay within 1e-16 of, and the new cluster facet {16, 2, 0} over one's ridge
-// left vertex 12 of the facet beyond 0.5 beyond it, at a check tolerance of 0.017: the dent rule
-// tested a ridge only when the apex lay above the facet beyond, which exact convexity excuses only
-// for a truly visible facet. Before the refinement the lost-vertex rule had set such apexes aside.
+// 20 points in 3-D, a cluster 3e-9 s across and one point at s = 1.8e10. Apex 16 absorbs two needle
+// facets it lies within 1e-16 of, and the new cluster facet {16, 2, 0} over one's ridge leaves vertex
+// 12 of the facet beyond 0.5 beyond it, at a check tolerance of 0.017, if a ridge is tested only when
+// the apex lies above the facet beyond: exact convexity excuses only a truly visible facet, so a
+// ridge of an absorbed facet is tested either way.
 TEST(RefinedPlaneRegression, DentAcrossAnAbsorbedFacetIsTested) {
   expect_valid_hulls("corpus/quality_diff/regression-dent-across-absorbed-facet.bin");
 }
 
-// Found by lemmas (session 8's 30-minute campaign, -seed=25002, on the refined planes; 4-D, 16
-// points: a unit cube shifted by -0.375, nudged by about 1e-9, with near-duplicate vertices). The
-// exact Q is 2^-30 = 1.06e-9 s; sessions 6 and 7 answered it exactly, session 8 answered 0 with a
-// bound of twice Q. Apex 7 absorbed a facet lying 5.6e-16 above it, because the new facet over
-// their ridge was 1.5e-8 thin (the degenerate-facet rule); the refined new facets over the absorbed
-// facet's other ridges were then concave by 9.7e-8 at a thickness of 5e-14, and the apex was set
-// aside. A refined thin facet is now built, not absorbed.
+// 4-D, 16 points: a unit cube shifted by -0.375, nudged by about 1e-9, with near-duplicate vertices.
+// The exact Q is 2^-30 = 1.06e-9 s. If apex 7 absorbs a facet lying 5.6e-16 above it because the new
+// facet over their ridge is 1.5e-8 thin (the degenerate-facet rule), the refined new facets over the
+// absorbed facet's other ridges are concave by 9.7e-8 at a thickness of 5e-14, the apex is set aside,
+// and the answer is 0 with a bound of twice Q. A refined thin facet is built, not absorbed.
 TEST(RefinedPlaneRegression, RefinedThinFacetIsBuilt) {
   const Points points = decoded("corpus/lemmas/regression-refined-thin-facet-is-built.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -94,13 +87,12 @@ TEST(RefinedPlaneRegression, RefinedThinFacetIsBuilt) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by quality_diff (a 60 s run, -seed=26001, session 9): 8 points in 3-D, a cluster 0.8 wide
-// and one point 1.07e9 away, exact Q = 0.027 (inside 1e-9 s, so no decision is owed, but the
-// algorithms must agree). quickhull answered 0 with a bound of 8e7: the needle facet {7, 1, 2},
-// whose two cluster points lie nearly in line with the far one, kept its QR plane (thickness 0.13
-// s, offset error 0.04 s), since the refinement's conditioning gate (cond(R) d u < 1e-3) refused
-// the edges from the far vertex (cond 3.6e12); the partial hulls of pqh never built that facet.
-// The gate is 1e-2 now, with R^-1's error bounded to match.
+// 8 points in 3-D, a cluster 0.8 wide and one point 1.07e9 away, exact Q = 0.027 (inside 1e-9 s, so
+// no decision is owed, but the algorithms must agree). The needle facet {7, 1, 2}, whose two cluster
+// points lie nearly in line with the far one, has edges of cond(R) 3.6e12 from the far vertex: with
+// a refinement gate of cond(R) d u < 1e-3 it would keep its QR plane (thickness 0.13 s, offset error
+// 0.04 s), and quickhull would answer 0 with a bound of 8e7 (the partial hulls of pqh never build
+// that facet). The gate is 1e-2, with R^-1's error bounded to match.
 TEST(RefinedPlaneRegression, NeedleFacetIsRefined) {
   const Points points = decoded("corpus/quality_diff/regression-needle-facet-refined.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -115,15 +107,14 @@ TEST(RefinedPlaneRegression, NeedleFacetIsRefined) {
   expect_exact_and_certified(points, exact);
 }
 
-// Two files that stayed open through session 8, fixed by that gate together with building refined
-// thin facets (RefinedThinFacetIsBuilt): with both, no apex of either is set aside.
-// - quality_diff (session 7's campaign, "campaign7-quickhull-off"; 5-D, 19 points, eight of them
-//   on the true nearest facet): quickhull set point 12 aside over dents of 6e-13 and answered
-//   0.0071900 against the exact 0.0071692 (bound 0.0019), 2e-5 off where DESIGN.md allows 1e-9 s.
-// - quality_diff (a 60 s run, -seed=24011, session 8, "session8-point-beyond-facet"; 6-D, 24
-//   points): every algorithm's hull had a vertex 7.04e-12 beyond a later facet, at a check
-//   tolerance of 6.73e-12 but inside the facet's QR thickness of 1.2e-11 (a rational check put the
-//   vertex exactly that far beyond the exact hyperplane: a real fold, not rounding).
+// Two files that need both that gate and refined thin facets built (RefinedThinFacetIsBuilt): with
+// both, no apex of either is set aside.
+// - 5-D, 19 points, eight of them on the true nearest facet: with QR planes quickhull sets point 12
+//   aside over dents of 6e-13 and answers 0.0071900 against the exact 0.0071692 (bound 0.0019), 2e-5
+//   off where DESIGN.md allows 1e-9 s.
+// - 6-D, 24 points: with QR planes every algorithm's hull has a vertex 7.04e-12 beyond a later facet,
+//   at a check tolerance of 6.73e-12 but inside the facet's QR thickness of 1.2e-11 (a rational check
+//   puts the vertex exactly that far beyond the exact hyperplane: a real fold, not rounding).
 TEST(RefinedPlaneRegression, NoApexSetAsideOnCoplanarFacets) {
   const Points points = decoded("corpus/quality_diff/regression-coplanar-apex-set-aside.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -132,13 +123,12 @@ TEST(RefinedPlaneRegression, NoApexSetAsideOnCoplanarFacets) {
   expect_valid_hulls("corpus/quality_diff/regression-vertex-beyond-later-facet.bin");
 }
 
-// Found by lemmas (session 6's campaign, "campaign6-ball-bound-decreases"; 4-D, 16 points): pqh's
-// inscribed-ball bound fell by more than the answer's error bound between two expansions, a thin
-// facet's offset being that far off.
-// Found by lemmas (a 60 s run, -seed=30012, session 10; 4-D, a nudged cube with a duplicate): on the
-// first version of the rule that absorbs a facet the apex lies within eps of (absorb_for_convexity),
-// an apex 4.2e-12 above two facets was coned over one it lay exactly on, and the bound fell by 1.9e-4
-// at an error bound of 1.7e-9. The rule now applies only to an apex beyond DESIGN.md's band.
+// 4-D, 16 points: pqh's inscribed-ball bound must not fall by more than the answer's error bound
+// between two expansions, which a thin facet's offset that far off would make it do.
+// 4-D, a nudged cube with a duplicate: an apex 4.2e-12 above two facets, coned over one it lies
+// exactly on by the rule that absorbs a facet the apex lies within eps of (absorb_for_convexity),
+// makes the bound fall by 1.9e-4 at an error bound of 1.7e-9. That rule applies only to an apex
+// beyond DESIGN.md's band.
 TEST(RefinedPlaneRegression, BallBoundNeverDecreases) {
   for (const char* file : {"corpus/lemmas/regression-thin-facet-ball-bound.bin",
                            "corpus/lemmas/regression-coplanar-dent-below-the-band.bin"}) {

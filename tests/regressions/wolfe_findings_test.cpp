@@ -1,5 +1,6 @@
-// Regression tests for fuzzer findings in Wolfe's min-norm point (core/src/min_norm.cpp) found
-// from session 7 on; the earlier ones are in findings_test.cpp.
+// Regression tests for Wolfe's min-norm point (core/src/min_norm.cpp) on fuzzer inputs: its stalls,
+// its certificate's sharpening and probes, and the separating facet's bound; findings_test.cpp
+// holds the others.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -10,12 +11,12 @@
 namespace pqh {
 namespace {
 
-// Found by session 6's 30-minute campaign (quality_diff, -seed=19001): 4-D sets at s = 4.8e148,
-// flat, with many 1-ulp copies of one point and a few points at other scales. Wolfe went round
-// five corrals: one step lowered |x|^2 by 5e-33 (relative 1e-10), the next ones raised it back
-// within the rounding slack, and since any fall reset the stall count the run never ended and
-// hit its cap of 2400 major cycles (iteration_limit). Only a new lowest |x|^2 counts as progress
-// now, so the run ends after d + 1 stalled steps with the narrowest certificate it saw.
+// 4-D sets at s = 4.8e148, flat, with many 1-ulp copies of one point and a few points at other
+// scales. Wolfe goes round five corrals: one step lowers |x|^2 by 5e-33 (relative 1e-10), the next
+// ones raise it back within the rounding slack. If any fall reset the stall count the run would
+// never end and would hit its cap of 2400 major cycles (iteration_limit). Only a new lowest |x|^2
+// counts as progress, so the run ends after d + 1 stalled steps with the narrowest certificate it
+// saw.
 TEST(WolfeRegression, CycleWithinRoundingEndsAsAStall) {
   for (const std::string file : {"corpus/quality_diff/regression-wolfe-cycle-within-rounding.bin",
                                  "corpus/quality_diff/regression-wolfe-cycle-within-rounding-2.bin",
@@ -32,21 +33,19 @@ TEST(WolfeRegression, CycleWithinRoundingEndsAsAStall) {
   }
 }
 
-// Found by lemmas (60 s, -seed=18002, session 6) and by session 6's campaign (-seed=19002): the
-// min-norm point within 1e-12 of a vertex, on a triangle whose two other weights are about 2e-13
-// and 9e-13, below weight_tolerance (1e-12). The main loop ended at the vertex or an edge, and
-// the one probe from there certified 4.6e-7 and 7.6e-7 (verify()'s Wolfe test: 2e-9 and 4e-9),
-// though the answers were exact. sharpen_certificate() now runs Wolfe's steps again keeping
-// such weights, and reaches the triangle.
+// The min-norm point within 1e-12 of a vertex, on a triangle whose two other weights are about
+// 2e-13 and 9e-13, below weight_tolerance (1e-12). The main loop ends at the vertex or an edge, and
+// a single probe from there certifies 4.6e-7 and 7.6e-7 (verify()'s Wolfe test: 2e-9 and 4e-9),
+// though the answers are exact. sharpen_certificate() runs Wolfe's steps again keeping such weights,
+// and reaches the triangle.
 TEST(WolfeRegression, TinyWeightsAreKeptWhenSharpening) {
   expect_sharp_wolfe("corpus/lemmas/regression-wolfe-two-tiny-weights.bin", 1e-12, "the certificate had been 4.6e-7 wide");
   expect_sharp_wolfe("corpus/lemmas/regression-wolfe-two-tiny-weights-2.bin", 1e-12, "the certificate had been 7.6e-7 wide");
 }
 
-// Found by session 6's campaign (lemmas, -seed=19002): 16 points in 4-D at s = 32, near-coplanar
-// groups at 7e-7. The main loop stalled on a corral whose point was 7.45e-7 from the origin,
-// twice the exact distance 3.73e-7: within its bound (7.07e-7) but 12 times DESIGN.md's 1e-9 s.
-// The steps of sharpen_certificate() reach the exact distance.
+// 16 points in 4-D at s = 32, near-coplanar groups at 7e-7. The main loop stalls on a corral whose
+// point is 7.45e-7 from the origin, twice the exact distance 3.73e-7: within its bound (7.07e-7) but
+// 12 times DESIGN.md's 1e-9 s. The steps of sharpen_certificate() reach the exact distance.
 TEST(WolfeRegression, StallFarFromTheAnswerIsSharpened) {
   const std::string file = "corpus/lemmas/regression-wolfe-stalled-far-from-the-answer.bin";
   const MinNormResult wolfe = min_norm_point(decoded(file));
@@ -55,15 +54,14 @@ TEST(WolfeRegression, StallFarFromTheAnswerIsSharpened) {
   expect_sharp_wolfe(file, 1e-12, "the certificate had been 7.07e-7 wide");
 }
 
-// Found by lemmas (a 60 s run, -seed=26002, session 9): a 4-D cube of side 2^-9 nudged by about
-// 5e-9 s, the origin 1.24e-9 s outside one face (exact Q = -2.4e-12, s = 2e-3). Wolfe's bracket
-// was 4.85e-12 wide, twice the distance, so every algorithm answered 0 where DESIGN.md owes the
-// outside decision (|Q| > 1e-9 s). The face's hyperplane, with every point within 7e-16 s of it,
-// certifies the distance to about 3e-14 s; the outside case now takes that lower end when it beats
-// Wolfe's (quality.cpp, EngineOutput::separation). Since session 13 Wolfe's own bracket is sharp
-// here too: a probe that makes the corral dependent replaces a member (DependentProbeReplacesA-
-// CorralMember below), so this file no longer needs the separation, and no corpus file reaches it
-// (3 lemmas files did before). The test keeps the outcome.
+// A 4-D cube of side 2^-9 nudged by about 5e-9 s, the origin 1.24e-9 s outside one face (exact
+// Q = -2.4e-12, s = 2e-3). A Wolfe bracket 4.85e-12 wide, twice the distance, would make every
+// algorithm answer 0 where DESIGN.md owes the outside decision (|Q| > 1e-9 s). The face's hyperplane,
+// with every point within 7e-16 s of it, certifies the distance to about 3e-14 s, and the outside
+// case takes that lower end when it beats Wolfe's (quality.cpp, EngineOutput::separation). Wolfe's
+// own bracket is sharp here too, since a probe that makes the corral dependent replaces a member
+// (DependentProbeReplacesACorralMember below), so no corpus file reaches the separation; the test
+// keeps the outcome.
 TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
   const Points points = decoded("corpus/lemmas/regression-separating-facet-bound.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -81,11 +79,10 @@ TEST(WolfeRegression, SeparatingFacetNarrowsTheBracket) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by lemmas (a 60 s run, -seed=26012, session 9, on the first version of the test above,
-// which narrowed the bracket everywhere): 6 points in 3-D at s = 2, exact Q = -2.3e-13, inside
-// DESIGN.md's band. Narrowed, every algorithm claimed -3.3e-13 with Wolfe's witness, whose plane
-// lies 1.35 from supporting the points, and verify() failed the claim. The bracket is narrowed only
-// where a decision is owed (Options::decision_band_factor); here the answer stays 0.
+// 6 points in 3-D at s = 2, exact Q = -2.3e-13, inside DESIGN.md's band. Narrowed everywhere, every
+// algorithm would claim -3.3e-13 with Wolfe's witness, whose plane lies 1.35 from supporting the
+// points, and verify() would fail the claim. The bracket is narrowed only where a decision is owed
+// (Options::decision_band_factor); here the answer stays 0.
 TEST(WolfeRegression, SeparationBelowTheBandKeepsZero) {
   const Points points = decoded("corpus/lemmas/regression-separation-below-the-band.bin");
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -95,10 +92,9 @@ TEST(WolfeRegression, SeparationBelowTheBandKeepsZero) {
   expect_exact_and_certified(points, exact);
 }
 
-// Found by session 9's 30-minute campaign (lemmas, -seed=27002) on the narrowing's second version:
-// two 2-D sets at s ~ 1e-315, outside. The narrowed bound was 0, below the one subnormal spacing
-// by which the rescaled answer may differ from the exact one. The narrowing now applies only when
-// Wolfe's bracket leaves the sign open, and a bound below DBL_MIN keeps one spacing.
+// Two 2-D sets at s ~ 1e-315, outside. A narrowed bound can be 0, below the one subnormal spacing by
+// which the rescaled answer may differ from the exact one. The narrowing applies only when Wolfe's
+// bracket leaves the sign open, and a bound below DBL_MIN keeps one spacing.
 TEST(WolfeRegression, SeparationKeepsTheSubnormalSpacing) {
   for (const char* file : {"corpus/lemmas/regression-separation-subnormal.bin",
                            "corpus/lemmas/regression-separation-subnormal-2.bin"}) {
@@ -110,14 +106,14 @@ TEST(WolfeRegression, SeparationKeepsTheSubnormalSpacing) {
   }
 }
 
-// Found by lemmas (session 12's second campaign, -seed=37002): 3-D, 5 or 6 points at s = 512 or
-// 496. Four lie within 1.2e-10 of each other at 2.36e-4 from the origin, and one or two about 500
-// away, nearly orthogonal to that direction. Wolfe's point was right to 1e-16, on a cluster pair,
-// but the far point had to join the corral with a weight of 2.3e-13, and the pair plus that
-// point is affinely dependent in floating point (the far point within 1e-19 s of the pair's
-// line): the step, the sharpening and the probes all failed, the bracket held 0, and the answer
-// was 0 against the exact -2.36e-4 (4.6e-7 s). A probe point that makes the corral dependent now
-// replaces each member in turn (probe_opposed_points); the edge to the far point certifies.
+// 3-D, 5 or 6 points at s = 512 or 496. Four lie within 1.2e-10 of each other at 2.36e-4 from the
+// origin, and one or two about 500 away, nearly orthogonal to that direction. Wolfe's point is right
+// to 1e-16, on a cluster pair, but the far point has to join the corral with a weight of 2.3e-13,
+// and the pair plus that point is affinely dependent in floating point (the far point within
+// 1e-19 s of the pair's line): the step, the sharpening and the plain probes all fail, the bracket
+// holds 0, and the answer would be 0 against the exact -2.36e-4 (4.6e-7 s). A probe point that makes
+// the corral dependent replaces each member in turn (probe_opposed_points); the edge to the far
+// point certifies.
 TEST(WolfeRegression, DependentProbeReplacesACorralMember) {
   for (const char* file : {"corpus/lemmas/regression-wolfe-far-point.bin", "corpus/lemmas/regression-wolfe-far-point-2.bin",
                            "corpus/lemmas/regression-wolfe-far-point-3.bin"}) {

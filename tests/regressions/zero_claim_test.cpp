@@ -1,4 +1,4 @@
-// Findings where an answer of 0 was right but its certificate could not show it.
+// Inputs where an answer of 0 is right and its certificate needs more than the run's facet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,16 +8,15 @@
 namespace pqh {
 namespace {
 
-// Found by lemmas (session 12's 30-minute campaign, -seed=36002; 4-D, 24 points: eleven of a unit
-// cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across). The exact Q is 7.3e-172, 0
-// within 1e-9 s. The run ended inside on a needle facet 1.34e-9 s from the origin that supported
-// the points, with a bound of 2.8 s, and answered 0; but that facet's plane put Q <= 1.34e-9 s,
-// beyond verify()'s tolerance. A nearest facet whose bracket leaves the sign open, beyond the
-// band, is now refitted (hull/refit.h), and the merged facet's plane supports the points within
-// rounding of the origin.
-// Since session 13 the set ends as a flat set's by default: every point lies within 3.5e-14 s
-// (1.25 eps) of a hyperplane, too thin to orient (Options::orientation_factor). The refit is
-// checked with that rule off; no other corpus file reaches it.
+// 4-D, 24 points: eleven of a unit cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across.
+// The exact Q is 7.3e-172, 0 within 1e-9 s. With the orientation rule off, the run ends inside on a
+// needle facet 1.34e-9 s from the origin that supports the points, with a bound of 2.8 s, and
+// answers 0; but that facet's plane puts Q <= 1.34e-9 s, beyond verify()'s tolerance. A nearest
+// facet whose bracket leaves the sign open, beyond the band, is refitted (hull/refit.h), and the
+// merged facet's plane supports the points within rounding of the origin. By default the set ends as
+// a flat set's: every point lies within 3.5e-14 s (1.25 eps) of a hyperplane, too thin to orient
+// (Options::orientation_factor). The refit is checked with that rule off; no other corpus file
+// reaches it.
 TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
   const Points points = decoded("corpus/lemmas/regression-zero-claim-open-bracket.bin");
   const double s = points.cwiseAbs().maxCoeff();
