@@ -64,8 +64,10 @@ std::string experiment_command(const Experiment& experiment, const RunInfo& info
 /// works (info.gnuplot says why not otherwise). @throws std::runtime_error when a file cannot be written.
 void write_outputs(const std::vector<Experiment>& experiments, RunInfo& info, const std::string& dir);
 
-/// The gnuplot script that draws `<name>.png` from `<name>.csv` or `<name>_summary.csv` beside it:
-/// the paper's layout, the three measures on top and the ratios qhull / ours below. Empty for the
+/// The gnuplot script that draws `<name>.png`: the three measures on top and the ratios qhull / ours
+/// below. Per-input experiments (Figs. 3, 5, 6) show a box plot of each measure per algorithm (and
+/// class) and each algorithm's per-input ratios sorted, with the data inline; per-group ones
+/// (Figs. 4, 7) plot the medians of `<name>_summary.csv` beside it against n or k. Empty for the
 /// experiments without a figure (table1, batch).
 std::string gnuplot_script(const Experiment& experiment);
 
