@@ -184,38 +184,45 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     }
     nearest = std::min(nearest, distance);
   }
-  // Orient the facets coherently, from facet 0 across the ridges: the ridge opposite vertex i of f
-  // inherits (-1)^i times f's orientation, and its mate in g must inherit the opposite.
+  // Match each ridge once per pair of facets: the ridge opposite vertex i of f must be the ridge
+  // opposite the one vertex j of g off it, and g must name f across it. The ridge inherits (-1)^i
+  // times f's orientation and (-1)^j times g's, in orders a permutation pi apart; the two must
+  // cancel, so g's orientation is f's times (-1)^(i + j + inversions of pi + 1). same[f, i] keeps
+  // whether that sign is +.
+  std::vector<std::int8_t> same(size, -1);
+  for (std::int32_t f = 0; f < facets; ++f) {
+    for (int i = 0; i < d; ++i) {
+      if (same[at(f, i)] >= 0) continue;  // matched from the other side
+      const std::int32_t g = surface.neighbours[at(f, i)];
+      std::array<int, 8> position{};  // where g's ridge vertices stand in f, in g's order
+      int j = -1, q = 0;
+      for (int b = 0; b < d; ++b) {
+        int p = -1;
+        for (int a = 0; a < d; ++a) p = surface.vertices[at(f, a)] == surface.vertices[at(g, b)] ? a : p;
+        if (p >= 0 && p != i) position[static_cast<std::size_t>(q++)] = p;
+        else j = j < 0 ? b : d;  // d: a second vertex of g off the ridge
+      }
+      if (g == f || j < 0 || j == d || q != d - 1 || surface.neighbours[at(g, j)] != f || same[at(g, j)] >= 0) {
+        return refused = "surface: the ridge opposite vertex " + std::to_string(i) + " of facet " + std::to_string(f) +
+                         " is not matched by facet " + std::to_string(g), -kInfinity;
+      }
+      int parity = (i + j) % 2;
+      for (int a = 0; a + 1 < q; ++a) {
+        for (int c = a + 1; c < q; ++c) parity ^= position[static_cast<std::size_t>(a)] > position[static_cast<std::size_t>(c)] ? 1 : 0;
+      }
+      same[at(f, i)] = same[at(g, j)] = static_cast<std::int8_t>(parity);
+    }
+  }
+  // Orient the facets coherently, from facet 0 across the matched ridges.
   std::vector<int> orientation(static_cast<std::size_t>(facets), 0);
   std::vector<std::int32_t> queue{0};
   orientation[0] = 1;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::int32_t f = queue[head];
     for (int i = 0; i < d; ++i) {
-      const std::int32_t g = surface.neighbours[at(f, i)];
-      std::array<int, 8> position{};  // position[q]: where g's q-th ridge vertex stands in f's ridge
-      int j = -1, q = 0;
-      for (int b = 0; b < d; ++b) {
-        int p = -1, k = 0;
-        for (int a = 0; a < d; ++a) {
-          if (a == i) continue;
-          if (surface.vertices[at(f, a)] == surface.vertices[at(g, b)]) p = k;
-          ++k;
-        }
-        if (p >= 0) position[static_cast<std::size_t>(q++)] = p;
-        else j = j < 0 ? b : d;  // d: a second vertex of g off the ridge
-      }
-      if (g == f || j < 0 || j == d || q != d - 1 || surface.neighbours[at(g, j)] != f) {
-        return refused = "surface: the ridge opposite vertex " + std::to_string(i) + " of facet " + std::to_string(f) +
-                         " is not matched by facet " + std::to_string(g), -kInfinity;
-      }
-      int parity = (i + j) % 2;
-      for (int a = 0; a < d - 1; ++a) {
-        for (int b = a + 1; b < d - 1; ++b) parity ^= position[static_cast<std::size_t>(a)] > position[static_cast<std::size_t>(b)] ? 1 : 0;
-      }
-      const int wanted = parity ? orientation[static_cast<std::size_t>(f)] : -orientation[static_cast<std::size_t>(f)];
-      int& mine = orientation[static_cast<std::size_t>(g)];
-      if (mine == 0) mine = wanted, queue.push_back(g);
+      const int wanted = same[at(f, i)] ? orientation[static_cast<std::size_t>(f)] : -orientation[static_cast<std::size_t>(f)];
+      int& mine = orientation[static_cast<std::size_t>(surface.neighbours[at(f, i)])];
+      if (mine == 0) mine = wanted, queue.push_back(surface.neighbours[at(f, i)]);
       if (mine != wanted) return refused = "surface: the facets cannot be oriented coherently", -kInfinity;
     }
   }

@@ -17,6 +17,9 @@ namespace pqh::certify_detail {
 namespace {
 
 using Matrix = std::array<std::array<double, 8>, 8>;  // [row][column], d <= 8
+// sqrt(d), rounded up (the bound's 1 + 1e-12 covers the rest).
+constexpr double kRoot[9] = {0, 1, 1.4142135623730952, 1.7320508075688774, 2, 2.2360679774997899,
+                             2.4494897427831783, 2.6457513110645907, 2.8284271247461903};
 
 // Gaussian elimination with partial pivoting on A, whose columns each have their largest entry in
 // [2^-100, 2), every entry within 2^-1075 of the exact one times the column's power of two. Theorem 9.3 of Higham: L U = P A + E with |E| <= gamma_d |L| |U|. Every |l_ij| <= 1, so
@@ -42,10 +45,11 @@ int filtered_sign(Matrix a, int d) {
   // covered by the factor 1 + 1e-12 many times over; so is the product's below.
   double bound = d * g * (1.0 + d * g) * (1.0 + 1e-12);
   double product = 1.0;
+  const double root_d = kRoot[d];
   for (int k = 0; k < d; ++k) {
     double column = kTiny;
     for (int j = 0; j <= k; ++j) column += std::abs(a[j][k]);
-    bound *= column * std::sqrt(static_cast<double>(d));
+    bound *= column * root_d;
     product *= a[k][k];
   }
 #if PQH_MUTANT_certify_filter_unbounded  // mutant: the float filter trusts every nonzero product

@@ -5,7 +5,9 @@
 // operation lies between the neighbours of its computed value. docs/design.md, "The certificate",
 // derives every bound built from these.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace pqh::certify_detail {
@@ -16,9 +18,15 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// points by 2^-e (at most 2^-1075 per coordinate) in any one sum of at most 2^40 terms.
 inline constexpr double kTiny = 0x1p-1000;
 
-/// The exact value of one correctly rounded operation whose result is x lies in [down(x), up(x)].
-inline double up(double x) { return std::nextafter(x, kInfinity); }
-inline double down(double x) { return std::nextafter(x, -kInfinity); }
+/// The exact value of one correctly rounded operation whose result is x lies in [down(x), up(x)]:
+/// the neighbouring doubles (std::nextafter toward +-inf, inline).
+inline double up(double x) {
+  if (x != x || x == kInfinity) return x;
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0.0 ? bits + 1 : bits - 1);
+}
+inline double down(double x) { return -up(-x); }
 
 /// At least gamma_k = k u / (1 - k u): |fl(sum of k products) - exact| <= gamma_k sum |terms|.
 /// For k <= 2^30, k u is exact and k u (1 + 2^-20), rounded, still exceeds k u (1 + 2 k u).
