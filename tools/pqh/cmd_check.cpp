@@ -148,7 +148,7 @@ void print_table(const std::map<std::string, FamilyRow>& table) {
 
 void add_check(CLI::App& app, int& exit_code) {
   auto paths = std::make_shared<std::vector<std::string>>();
-  auto algorithm_name = std::make_shared<std::string>("pqh");
+  auto algorithm_name = std::make_shared<std::string>("pqh-fast");  // DESIGN.md's default
   CLI::App* command = app.add_subcommand(
       "check", "Run the core and the exact oracle on FILE..., - or DIR (recursively) and report agreement");
   add_algorithm_option(command, *algorithm_name);

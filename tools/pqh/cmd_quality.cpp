@@ -50,7 +50,7 @@ nlohmann::json to_json(const Result& result) {
 
 void add_quality(CLI::App& app, int& exit_code) {
   auto paths = std::make_shared<std::vector<std::string>>();
-  auto algorithm_name = std::make_shared<std::string>("pqh");
+  auto algorithm_name = std::make_shared<std::string>("pqh-fast");  // DESIGN.md's default
   auto threads = std::make_shared<int>(1);
   auto stream = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand(

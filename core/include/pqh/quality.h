@@ -187,7 +187,9 @@ class Observer {
 /// @return status ok; invalid_input (bad matrix); not_full_dimensional (affine rank < d; quality 0 when
 ///         the origin lies in the flat hull, else -distance); iteration_limit; numerical_failure.
 /// @pre none: never throws or aborts on input.
-Result quality(const Points& points, Algorithm algorithm, const Options& options = {},
+/// The default algorithm is DESIGN.md's: the fastest whose answers are certified on the whole
+/// corpus (pqh_fast).
+Result quality(const Points& points, Algorithm algorithm = Algorithm::pqh_fast, const Options& options = {},
                Observer* observer = nullptr);
 
 }  // namespace pqh
