@@ -13,6 +13,13 @@ option(PQH_BUILD_FUZZ "Build the fuzz targets (libFuzzer with clang, replay main
 option(PQH_LIBFUZZER "Link fuzz targets with libFuzzer (the fuzz preset, clang only)" OFF)
 option(PQH_WERROR "Treat warnings in pqh's own code as errors" OFF)
 option(PQH_INSTALL "Generate the install and export rules" ${PQH_TOP_LEVEL})
+# The Python module (python/): built when pybind11, Python's headers and numpy are found. Not with
+# libFuzzer's instrumentation, which a Python process cannot load.
+set(PQH_PYTHON_DEFAULT OFF)
+if(PQH_TOP_LEVEL AND NOT PQH_LIBFUZZER)
+  set(PQH_PYTHON_DEFAULT ON)
+endif()
+option(PQH_BUILD_PYTHON "Build the Python module when pybind11, python3-dev and numpy are found" ${PQH_PYTHON_DEFAULT})
 set(PQH_MUTANT "" CACHE STRING "Compile-time mutant of the core for the gate's mutation check (empty: none)")
 
 # ccache, where present, makes rebuilds of unchanged sources (mutants, other worktrees, CI on a
@@ -48,6 +55,9 @@ if(PQH_BUILD_TOOLS OR PQH_BUILD_TESTS OR PQH_BUILD_FUZZ)
 endif()
 if(PQH_BUILD_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(PQH_BUILD_PYTHON AND TARGET pqh_bench)  # the module runs batches on tools/bench's pool
+  add_subdirectory(python)
 endif()
 if(PQH_BUILD_TESTS)
   add_subdirectory(tests)

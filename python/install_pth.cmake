@@ -1,0 +1,91 @@
+# Runs at install time (cmake --install): registers the installed pqh package with the Pythons that
+# can load it, by a pqh.pth file in their site-packages (a .pth line is a directory added to
+# sys.path at start-up).
+#
+# Inputs: PQH_BUILD_PYTHON (the interpreter the module was built for), PQH_PACKAGE_PARENT (the
+# directory holding the installed pqh/ package), PQH_PTH_STAGING (a scratch directory).
+#
+# - The build interpreter always gets it.
+# - The python3 on PATH at install time gets it too when it is another interpreter whose extension
+#   suffix (EXT_SUFFIX: the Python version and ABI) is the build interpreter's, so it can load the
+#   same extension. If that python3 cannot import numpy, the .pth also adds a directory holding a
+#   link to the build interpreter's numpy package, which is a build for the same ABI. A numpy the
+#   user installs into that interpreter later comes first on sys.path (site-packages precede .pth
+#   entries), so the link never shadows it.
+# - With DESTDIR set (staged installs, packaging), nothing outside the staged prefix is written.
+if(NOT IS_ABSOLUTE "${PQH_PACKAGE_PARENT}")
+  message(FATAL_ERROR "pqh: the Python package directory must be absolute: ${PQH_PACKAGE_PARENT}")
+endif()
+if(DEFINED ENV{DESTDIR} AND NOT "$ENV{DESTDIR}" STREQUAL "")
+  message(STATUS "pqh: DESTDIR set: add ${PQH_PACKAGE_PARENT} to PYTHONPATH (no pqh.pth written)")
+  return()
+endif()
+
+set(pqh_query [=[
+import importlib.util, site, sys, sysconfig
+numpy = importlib.util.find_spec("numpy")
+print(sysconfig.get_config_var("EXT_SUFFIX"))
+print(sysconfig.get_path("purelib"))
+print(numpy.submodule_search_locations[0] if numpy else "none")
+print(sys.executable)
+]=])
+
+function(pqh_python_facts python prefix)
+  execute_process(COMMAND "${python}" -c "${pqh_query}" OUTPUT_VARIABLE out RESULT_VARIABLE rc ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    set(${prefix}_OK FALSE PARENT_SCOPE)
+    return()
+  endif()
+  string(STRIP "${out}" out)
+  string(REPLACE "\n" ";" lines "${out}")
+  list(GET lines 0 suffix)
+  list(GET lines 1 site)
+  list(GET lines 2 numpy)
+  list(GET lines 3 executable)
+  set(${prefix}_OK TRUE PARENT_SCOPE)
+  set(${prefix}_SUFFIX "${suffix}" PARENT_SCOPE)
+  set(${prefix}_SITE "${site}" PARENT_SCOPE)
+  set(${prefix}_NUMPY "${numpy}" PARENT_SCOPE)
+  set(${prefix}_EXECUTABLE "${executable}" PARENT_SCOPE)
+endfunction()
+
+function(pqh_write_pth site lines)
+  file(MAKE_DIRECTORY "${PQH_PTH_STAGING}")
+  string(MD5 key "${site}")
+  set(staged "${PQH_PTH_STAGING}/${key}/pqh.pth")
+  string(REPLACE ";" "\n" text "${lines}")
+  file(WRITE "${staged}" "${text}\n")
+  # file(INSTALL) records the file in install_manifest.txt, so it is removed with the rest.
+  file(INSTALL DESTINATION "${site}" TYPE FILE FILES "${staged}")
+endfunction()
+
+pqh_python_facts("${PQH_BUILD_PYTHON}" BUILD)
+if(NOT BUILD_OK)
+  message(WARNING "pqh: ${PQH_BUILD_PYTHON} did not run; add ${PQH_PACKAGE_PARENT} to PYTHONPATH")
+  return()
+endif()
+pqh_write_pth("${BUILD_SITE}" "${PQH_PACKAGE_PARENT}")
+
+find_program(path_python3 NAMES python3 NO_CACHE)
+if(NOT path_python3)
+  return()
+endif()
+pqh_python_facts("${path_python3}" PATH)
+if(NOT PATH_OK OR PATH_SITE STREQUAL BUILD_SITE)
+  return()
+endif()
+if(NOT PATH_SUFFIX STREQUAL BUILD_SUFFIX)
+  message(STATUS "pqh: ${path_python3} (${PATH_EXECUTABLE}) cannot load a ${BUILD_SUFFIX} module; "
+                 "use ${PQH_BUILD_PYTHON}, or configure with -DPython3_EXECUTABLE=${path_python3}")
+  return()
+endif()
+set(lines "${PQH_PACKAGE_PARENT}")
+get_filename_component(bridge "${PQH_PACKAGE_PARENT}/../python-numpy" ABSOLUTE)
+# A numpy found through the bridge of an earlier install counts as none of its own.
+if((PATH_NUMPY STREQUAL "none" OR PATH_NUMPY STREQUAL "${bridge}/numpy") AND NOT BUILD_NUMPY STREQUAL "none")
+  file(MAKE_DIRECTORY "${bridge}")
+  file(CREATE_LINK "${BUILD_NUMPY}" "${bridge}/numpy" SYMBOLIC)
+  list(APPEND lines "${bridge}")
+  message(STATUS "pqh: ${PATH_EXECUTABLE} has no numpy: it gets ${BUILD_NUMPY} (same ABI) through ${bridge}")
+endif()
+pqh_write_pth("${PATH_SITE}" "${lines}")
