@@ -75,14 +75,21 @@ def _count(draw, d, min_points, max_points):
 
 def _uniform(draw, n, d, half_width=0.5):
     element = st.floats(-half_width, half_width, allow_nan=False, allow_infinity=False, width=64)
-    return draw(hnp.arrays(np.float64, (n, d), elements=element))
+    # fill=nothing(): every element drawn on its own (a fill value would make most sets flat).
+    return draw(hnp.arrays(np.float64, (n, d), elements=element, fill=st.nothing()))
 
 
 @st.composite
 def cube(draw, d=None, min_points=None, max_points=None):
-    """Points uniform in [-0.5, 0.5]^d (the corpus's `cube`; Hypothesis shrinks towards 0)."""
+    """Points in [-0.5, 0.5]^d (the corpus's `cube`; Hypothesis shrinks towards 0). Half the draws
+    add the negatives of some of them, so that the origin is inside (force closure) as often as
+    not, even for a few points; every other family starts from these sets."""
     d = _dimension(draw, d)
-    return _uniform(draw, _count(draw, d, min_points, max_points), d)
+    points = _uniform(draw, _count(draw, d, min_points, max_points), d)
+    if draw(st.booleans()):
+        mirrored = draw(st.integers(1, points.shape[0]))
+        points = np.vstack([points, -points[:mirrored]])
+    return points
 
 
 @st.composite
@@ -163,15 +170,12 @@ def flat(draw, d=None, min_points=None, max_points=None):
     n, d = points.shape
     for _ in range(draw(st.integers(1, d - 1))):
         anchor = points[draw(st.integers(0, n - 1))].copy()
-        if draw(st.booleans()):
+        normal = None if draw(st.booleans()) else _uniform(draw, 1, d, 1.0)[0]
+        if normal is None or np.linalg.norm(normal) < 0.25:  # too short to normalise well
             axis = draw(st.integers(0, d - 1))
             points[:, axis] = anchor[axis]
         else:
-            normal = _uniform(draw, 1, d, 1.0)[0]
-            norm = np.linalg.norm(normal)
-            if norm == 0.0:
-                continue
-            normal /= norm
+            normal /= np.linalg.norm(normal)
             points -= np.outer(points @ normal - anchor @ normal, normal)
     return points
 
@@ -182,8 +186,8 @@ def mixed_magnitudes(draw, d=None, min_points=None, max_points=None):
     coordinates by another 1e-4 to 1e4, each column its own."""
     points = draw(cube(d, min_points, max_points))
     n, d = points.shape
-    rows = draw(hnp.arrays(np.int64, (n, 1), elements=st.integers(-8, 8)))
-    columns = draw(hnp.arrays(np.int64, (1, d), elements=st.integers(-4, 4)))
+    rows = draw(hnp.arrays(np.int64, (n, 1), elements=st.integers(-8, 8), fill=st.nothing()))
+    columns = draw(hnp.arrays(np.int64, (1, d), elements=st.integers(-4, 4), fill=st.nothing()))
     return points * 10.0 ** rows * 10.0 ** columns
 
 
@@ -203,7 +207,7 @@ def grid_points(draw, d=None, min_points=None, max_points=None, bits=10):
     d = _dimension(draw, d)
     n = _count(draw, d, min_points, max_points)
     scale = 2 ** bits
-    integers = draw(hnp.arrays(np.int64, (n, d), elements=st.integers(-scale, scale)))
+    integers = draw(hnp.arrays(np.int64, (n, d), elements=st.integers(-scale, scale), fill=st.nothing()))
     return np.ldexp(integers.astype(np.float64), -bits)
 
 
@@ -224,8 +228,8 @@ def point_sets(d=None, min_points=None, max_points=None, families=FAMILIES):
     """(n, d) float64 point sets from the named families (default: all of FAMILIES).
 
     d: the dimension (2..8), or None to draw it from 2..6. min_points, max_points: the number of
-    points before a family adds any (defaults d + 1 and max(2 d + 4, d + 1)); `duplicates` adds
-    repeated points on top.
+    points drawn before any are mirrored or repeated (defaults d + 1 and max(2 d + 4, d + 1)); a
+    set may hold up to twice that, and `duplicates` up to twice that again.
     """
     unknown = [name for name in families if name not in _BY_NAME]
     if unknown or not families:

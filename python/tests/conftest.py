@@ -25,7 +25,7 @@ if os.environ.get("PQH_TEST_INSTALLED") != "1":
     sys.path.insert(0, str(BUILD / "python"))
 
 _SLOW = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large]
-settings.register_profile("ci", derandomize=True, database=None, max_examples=30, deadline=None,
+settings.register_profile("ci", derandomize=True, database=None, max_examples=100, deadline=None,
                           suppress_health_check=_SLOW, print_blob=True)
 settings.register_profile("campaign", max_examples=1500, deadline=None, suppress_health_check=_SLOW,
                           print_blob=True)
@@ -51,3 +51,11 @@ def pytest_report_header(config):
     seed = "derandomized" if SEED is None else f"seed {SEED} (rerun: PQH_HYPOTHESIS_SEED={SEED})"
     return [f"pqh from {pathlib.Path(pqh.__file__).parent}; CLI {CLI}",
             f"Hypothesis profile {PROFILE!r}, {seed}"]
+
+
+def comparable(fields, drop=()):
+    """A result dict with NaN made comparable (NaN != NaN) and the keys in `drop` left out."""
+    import math
+
+    return {key: ("NaN" if isinstance(value, float) and math.isnan(value) else value)
+            for key, value in fields.items() if key not in drop}

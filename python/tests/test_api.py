@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import pqh
-from conftest import CLI
+from conftest import CLI, comparable
 
 # DESIGN.md's agreement rule: |quality - exact| <= 1e-9 s, s = max |p_ij|.
 AGREEMENT = 1e-9
@@ -66,6 +66,9 @@ def test_the_attributes_are_the_json_keys_of_pqh_quality():
         assert set(mine) == set(cli)
         for key, value in cli.items():
             if key == "seconds":
+                continue
+            if value is None:  # JSON has no Inf or NaN: nlohmann::json writes them as null
+                assert not np.isfinite(mine[key]), key
                 continue
             assert mine[key] == value, key
             attribute = getattr(pqh.quality(points, algorithm), key)
@@ -146,10 +149,10 @@ def test_check_agrees_and_names_the_certificate():
 
 def test_batch_results_are_quality_of_each_set_in_input_order():
     sets = [cube_set(seed, 20 + seed, 2 + seed % 5) + (seed % 3) * 0.4 for seed in range(25)]
-    single = [pqh.quality(points).to_dict() for points in sets]
+    single = [comparable(pqh.quality(points).to_dict(), drop=("seconds",)) for points in sets]
     for threads in (1, 2, 0):
         batch = pqh.quality_batch(sets, threads=threads)
-        assert [r.to_dict() | {"seconds": 0} for r in batch] == [s | {"seconds": 0} for s in single]
+        assert [comparable(r.to_dict(), drop=("seconds",)) for r in batch] == single
     assert pqh.quality_batch([]) == []
     assert pqh.quality_batch((points for points in sets[:3]), "quickhull")[2].algorithm == "quickhull"
 

@@ -32,7 +32,8 @@ BAD_POINTS = [
     ("scalar", 3.0, "got shape ()"),
     ("ragged", [[0.0, 1.0], [1.0]], "not an array of numbers"),
     ("huge-integers", [[10**400, 0], [0, 1], [1, 0]], "does not convert to float64"),
-    ("object-none", np.array([[None, 1.0], [0.0, 1.0], [1.0, 0.0]], dtype=object), "does not convert to float64"),
+    # numpy converts None to NaN, which the core then refuses.
+    ("object-none", np.array([[None, 1.0], [0.0, 1.0], [1.0, 0.0]], dtype=object), "point 0, coordinate 1: NaN is not allowed"),
     ("object-text", np.array([["a", 1.0], [0.0, 1.0], [1.0, 0.0]], dtype=object), "does not convert to float64"),
     ("strings", np.array([["0", "1"], ["1", "0"], ["1", "1"]]), "dtype <U1 is not a real number type"),
     ("complex", GOOD.astype(complex), "dtype complex128 is not a real number type"),

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import pqh
+from conftest import comparable
 
 
 def sets():
@@ -14,12 +15,13 @@ def sets():
     return [rng.uniform(-1, 1, (30, 4)) + shift for shift in (0.0, 0.9, 3.0)]
 
 
-def same_result(a, b):
+def same_result(a, b, drop=()):
     assert type(a) is type(b) is pqh.Result
-    assert a.to_dict() == b.to_dict()
+    assert comparable(a.to_dict(), drop) == comparable(b.to_dict(), drop)
     for name in ("nearest_facet", "nearest_normal", "witness_indices", "witness_weights", "skipped_points"):
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
-    assert a.nearest_offset == b.nearest_offset and a.message == b.message and repr(a) == repr(b)
+    assert a.nearest_offset == b.nearest_offset and a.message == b.message
+    assert repr(a) == repr(b)
 
 
 @pytest.mark.parametrize("protocol", [2, pickle.HIGHEST_PROTOCOL])
@@ -64,6 +66,6 @@ def test_a_process_pool_returns_the_same_results_and_raises_the_same_errors():
     with multiprocessing.get_context("spawn").Pool(2) as pool:
         remote = pool.map(quality_in_worker, inputs)
         for mine, theirs in zip((pqh.quality(points) for points in inputs), remote):
-            same_result(theirs, mine)
+            same_result(theirs, mine, drop=("seconds",))  # another run: another time
         with pytest.raises(ValueError, match="empty input: no points"):
             pool.apply(quality_in_worker, (np.zeros((0, 3)),))

@@ -128,12 +128,19 @@ def test_an_orthogonal_change_of_coordinates_moves_the_quality_by_at_most_the_er
 
 @given(pt.flat(**SMALL))
 def test_flat_sets_are_flat(points):
-    # An axis-collapsed flat is exactly flat; a projected one may be flat only to rounding, which
-    # the exact oracle sees as full-dimensional, but then its quality is within rounding of 0.
+    # An axis-collapsed flat is exactly flat. A projected one may be flat only to rounding, which
+    # the exact oracle sees as full-dimensional: then the points lie in a slab as wide as the
+    # projection's rounding (of points of norm <= 1, the cube's), the centred matrix's least
+    # singular value, and the core must still agree with the oracle.
+    n, d = points.shape
     exact = pqh.exact(points)
-    s = np.abs(points).max()
-    assert exact.affine_dimension < points.shape[1] or abs(exact.quality) <= 1e-9 * s
-    assert not pqh.quality(points).force_closure or abs(exact.quality) <= 1e-9 * s
+    if exact.affine_dimension == d:
+        width = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)[-1]
+        assert width <= 64 * n * d * np.finfo(float).eps
+        verdict = pqh.check(points)
+        assert verdict.agree, verdict.findings
+    else:
+        assert pqh.quality(points).status == "not_full_dimensional"
 
 
 @given(pt.duplicates(**SMALL))
