@@ -49,15 +49,15 @@ function(pqh_python_facts python prefix)
   set(${prefix}_EXECUTABLE "${executable}" PARENT_SCOPE)
 endfunction()
 
-function(pqh_write_pth site lines)
-  file(MAKE_DIRECTORY "${PQH_PTH_STAGING}")
-  string(MD5 key "${site}")
-  set(staged "${PQH_PTH_STAGING}/${key}/pqh.pth")
-  string(REPLACE ";" "\n" text "${lines}")
-  file(WRITE "${staged}" "${text}\n")
-  # file(INSTALL) records the file in install_manifest.txt, so it is removed with the rest.
-  file(INSTALL DESTINATION "${site}" TYPE FILE FILES "${staged}")
-endfunction()
+# A macro, not a function: file(INSTALL) appends to CMAKE_INSTALL_MANIFEST_FILES in this scope, so
+# install_manifest.txt lists the .pth and removing what the manifest lists removes it too.
+macro(pqh_write_pth site lines)
+  string(MD5 pqh_key "${site}")
+  set(pqh_staged "${PQH_PTH_STAGING}/${pqh_key}/pqh.pth")
+  string(REPLACE ";" "\n" pqh_text "${lines}")
+  file(WRITE "${pqh_staged}" "${pqh_text}\n")
+  file(INSTALL DESTINATION "${site}" TYPE FILE FILES "${pqh_staged}")
+endmacro()
 
 pqh_python_facts("${PQH_BUILD_PYTHON}" BUILD)
 if(NOT BUILD_OK)

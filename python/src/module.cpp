@@ -284,7 +284,7 @@ py::list quality_batch(const py::object& sets, const py::object& algorithm_name,
 }
 
 // The C++ batch alone on the same sets: wall seconds of `repeats` calls of evaluate_batch(), for
-// comparing quality_batch()'s throughput with it (python/bench_batch.py).
+// comparing quality_batch()'s throughput with it (python/bench/bench_batch.py).
 std::vector<double> time_cpp_batch(const py::object& sets, const py::object& algorithm_name, int threads,
                                    int repeats, const py::function& convert) {
   const Algorithm algorithm = algorithm_named(algorithm_name);

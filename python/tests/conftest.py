@@ -16,6 +16,7 @@ import random
 import sys
 
 from hypothesis import HealthCheck, settings
+from hypothesis.database import DirectoryBasedExampleDatabase
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("PQH_BUILD_DIR", ROOT / "build" / "default"))
@@ -27,8 +28,9 @@ if os.environ.get("PQH_TEST_INSTALLED") != "1":
 _SLOW = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large]
 settings.register_profile("ci", derandomize=True, database=None, max_examples=100, deadline=None,
                           suppress_health_check=_SLOW, print_blob=True)
+# The campaign's failures are kept in the build tree and replayed first by the next campaign.
 settings.register_profile("campaign", max_examples=1500, deadline=None, suppress_health_check=_SLOW,
-                          print_blob=True)
+                          print_blob=True, database=DirectoryBasedExampleDatabase(str(BUILD / "hypothesis")))
 PROFILE = os.environ.get("PQH_HYPOTHESIS_PROFILE", "ci")
 settings.load_profile(PROFILE)
 SEED = None

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """pqh.quality_batch's throughput against the C++ batch API on the same sets and threads.
 
-    PYTHONPATH=build/default/python /usr/bin/python3 python/bench_batch.py [--seed S] [--threads 1 2]
+    PYTHONPATH=build/default/python /usr/bin/python3 python/bench/bench_batch.py [--seed S] [--threads 1 2]
 
 The sets are 4-contact, 8-edge bar grasps (tools/bench's batch experiment), drawn from the printed
 seed. Each round times pqh.quality_batch(sets, threads=T) (numpy arrays in, Result objects out) and

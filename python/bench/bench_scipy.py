@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """pqh.quality_batch against scipy.spatial.ConvexHull, what a Python user would otherwise write.
 
-    PYTHONPATH=build/default/python /usr/bin/python3 python/bench_scipy.py [--seed S] [--rounds R]
+    PYTHONPATH=build/default/python /usr/bin/python3 python/bench/bench_scipy.py [--seed S] [--rounds R]
 
 The peer is `-ConvexHull(points).equations[:, -1].max()`: the smallest distance from the origin to a
 facet plane (qhull's default options, as scipy runs them). That is Q when the origin is inside;
