@@ -5,7 +5,9 @@
 # Inputs: PQH_BUILD_PYTHON (the interpreter the module was built for), PQH_PACKAGE_PARENT (the
 # directory holding the installed pqh/ package), PQH_PTH_STAGING (a scratch directory).
 #
-# - The build interpreter always gets it.
+# - The build interpreter always gets it. A site-packages the user cannot write (not root) is
+#   replaced by the user's own (~/.local/lib/pythonX.Y/site-packages), which every build of the
+#   same Python version reads.
 # - The python3 on PATH at install time gets it too when it is another interpreter whose extension
 #   suffix (EXT_SUFFIX: the Python version and ABI) is the build interpreter's, so it can load the
 #   same extension. If that python3 cannot import numpy, the .pth also adds a directory holding a
@@ -22,10 +24,19 @@ if(DEFINED ENV{DESTDIR} AND NOT "$ENV{DESTDIR}" STREQUAL "")
 endif()
 
 set(pqh_query [=[
-import importlib.util, site, sys, sysconfig
+import importlib.util, os, site, sys, sysconfig
+def writable(path):
+    while not os.path.isdir(path):
+        if os.path.dirname(path) == path:
+            return False
+        path = os.path.dirname(path)
+    return os.access(path, os.W_OK)
 numpy = importlib.util.find_spec("numpy")
+purelib = sysconfig.get_path("purelib")
+if not writable(purelib) and site.ENABLE_USER_SITE:
+    purelib = site.getusersitepackages()  # not root: the user's site-packages
 print(sysconfig.get_config_var("EXT_SUFFIX"))
-print(sysconfig.get_path("purelib"))
+print(purelib)
 print(numpy.submodule_search_locations[0] if numpy else "none")
 print(sys.executable)
 ]=])
@@ -64,28 +75,34 @@ if(NOT BUILD_OK)
   message(WARNING "pqh: ${PQH_BUILD_PYTHON} did not run; add ${PQH_PACKAGE_PARENT} to PYTHONPATH")
   return()
 endif()
-pqh_write_pth("${BUILD_SITE}" "${PQH_PACKAGE_PARENT}")
 
 find_program(path_python3 NAMES python3 NO_CACHE)
-if(NOT path_python3)
-  return()
+set(path_lines "")
+if(path_python3)
+  pqh_python_facts("${path_python3}" PATH)
+  if(PATH_OK AND NOT PATH_EXECUTABLE STREQUAL BUILD_EXECUTABLE)
+    if(NOT PATH_SUFFIX STREQUAL BUILD_SUFFIX)
+      message(STATUS "pqh: ${path_python3} (${PATH_EXECUTABLE}) cannot load a ${BUILD_SUFFIX} module; "
+                     "use ${PQH_BUILD_PYTHON}, or configure with -DPython3_EXECUTABLE=${path_python3}")
+    else()
+      set(path_lines "${PQH_PACKAGE_PARENT}")
+      get_filename_component(bridge "${PQH_PACKAGE_PARENT}/../python-numpy" ABSOLUTE)
+      # A numpy found through the bridge of an earlier install counts as none of its own.
+      if((PATH_NUMPY STREQUAL "none" OR PATH_NUMPY STREQUAL "${bridge}/numpy") AND NOT BUILD_NUMPY STREQUAL "none")
+        file(MAKE_DIRECTORY "${bridge}")
+        file(CREATE_LINK "${BUILD_NUMPY}" "${bridge}/numpy" SYMBOLIC)
+        list(APPEND path_lines "${bridge}")
+        message(STATUS "pqh: ${PATH_EXECUTABLE} has no numpy: it gets ${BUILD_NUMPY} (same ABI) through ${bridge}")
+      endif()
+    endif()
+  endif()
 endif()
-pqh_python_facts("${path_python3}" PATH)
-if(NOT PATH_OK OR PATH_SITE STREQUAL BUILD_SITE)
-  return()
+
+if(path_lines STREQUAL "")
+  pqh_write_pth("${BUILD_SITE}" "${PQH_PACKAGE_PARENT}")
+elseif(PATH_SITE STREQUAL BUILD_SITE)  # a shared site-packages (the user's): one file for both
+  pqh_write_pth("${BUILD_SITE}" "${path_lines}")
+else()
+  pqh_write_pth("${BUILD_SITE}" "${PQH_PACKAGE_PARENT}")
+  pqh_write_pth("${PATH_SITE}" "${path_lines}")
 endif()
-if(NOT PATH_SUFFIX STREQUAL BUILD_SUFFIX)
-  message(STATUS "pqh: ${path_python3} (${PATH_EXECUTABLE}) cannot load a ${BUILD_SUFFIX} module; "
-                 "use ${PQH_BUILD_PYTHON}, or configure with -DPython3_EXECUTABLE=${path_python3}")
-  return()
-endif()
-set(lines "${PQH_PACKAGE_PARENT}")
-get_filename_component(bridge "${PQH_PACKAGE_PARENT}/../python-numpy" ABSOLUTE)
-# A numpy found through the bridge of an earlier install counts as none of its own.
-if((PATH_NUMPY STREQUAL "none" OR PATH_NUMPY STREQUAL "${bridge}/numpy") AND NOT BUILD_NUMPY STREQUAL "none")
-  file(MAKE_DIRECTORY "${bridge}")
-  file(CREATE_LINK "${BUILD_NUMPY}" "${bridge}/numpy" SYMBOLIC)
-  list(APPEND lines "${bridge}")
-  message(STATUS "pqh: ${PATH_EXECUTABLE} has no numpy: it gets ${BUILD_NUMPY} (same ABI) through ${bridge}")
-endif()
-pqh_write_pth("${PATH_SITE}" "${lines}")

@@ -7,7 +7,8 @@ The peer is `-ConvexHull(points).equations[:, -1].max()`: the smallest distance 
 facet plane (qhull's default options, as scipy runs them). That is Q when the origin is inside;
 outside it is the distance to the nearest facet plane, not to the hull, so only its sign is compared.
 scipy failures are QhullError exceptions (QH6154 and friends) and wrong force-closure decisions,
-counted against the exact oracle (pqh.exact) on every set.
+counted against the exact oracle (pqh.exact) on every set where DESIGN.md owes a decision
+(|exact Q| > 1e-9 s, s = max |p_ij|); sets inside that band are counted apart.
 
 Two inputs, built as tools/bench builds them (pqh.sample_grasp is `pqh grasp`):
 - table1: an 80/20 force-closure mix of 4-contact, 8-edge bar grasps (friction 0.5), presorted by
@@ -78,9 +79,12 @@ def run(name, sets, rounds):
                 answers = [scipy_quality(points) for points in sets]
                 scipy_times.append(time.perf_counter() - start)
     exact = [pqh.exact(points) for points in sets]
+    # DESIGN.md: a decision is owed only where |exact Q| > 1e-9 s; inside that band either is right.
+    owed = [abs(e.quality) > 1e-9 * np.abs(points).max() for e, points in zip(exact, sets)]
     errors = [error for _, error in answers if error is not None]
-    wrong = sum(1 for (q, error), e in zip(answers, exact) if error is None and (q > 0) != e.force_closure)
-    pqh_wrong = sum(1 for r, e in zip(results, exact) if r.force_closure != e.force_closure)
+    wrong = sum(1 for (q, error), e, due in zip(answers, exact, owed)
+                if due and error is None and (q > 0) != e.force_closure)
+    pqh_wrong = sum(1 for r, e, due in zip(results, exact, owed) if due and r.force_closure != e.force_closure)
     pqh_off = sum(1 for r, e in zip(results, exact) if not r.lower_bound <= e.quality <= r.upper_bound)
     codes = sorted({error.split()[0] for error in errors})
     return {
@@ -88,6 +92,7 @@ def run(name, sets, rounds):
         "sets": len(sets),
         "points": sets[0].shape[0],
         "force_closure": sum(e.force_closure for e in exact),
+        "in_band": owed.count(False),
         "pqh": statistics.median(pqh_times),
         "scipy": statistics.median(scipy_times),
         "scipy_errors": len(errors),
@@ -112,12 +117,13 @@ def main():
     rows = [run("table1", table1_mix(arguments.table1, rng), arguments.rounds),
             run("fig6", fig6_sets(arguments.fig6, rng), arguments.rounds)]
     print()
-    print("| input | sets | points | force closure (exact) | pqh.quality_batch (s) | scipy ConvexHull (s) "
-          "| scipy / pqh | scipy QhullErrors | scipy wrong decisions | pqh wrong decisions |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| input | sets | points | force closure (exact) | exact Q within 1e-9 s of 0 | pqh.quality_batch (s) "
+          "| scipy ConvexHull (s) | scipy / pqh | scipy QhullErrors | scipy wrong decisions | pqh wrong decisions |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
         codes = ", ".join(row["scipy_codes"])
-        print(f"| {row['name']} | {row['sets']} | {row['points']} | {row['force_closure']} | {row['pqh']:.4f} "
+        print(f"| {row['name']} | {row['sets']} | {row['points']} | {row['force_closure']} | {row['in_band']} "
+              f"| {row['pqh']:.4f} "
               f"| {row['scipy']:.4f} | {row['scipy'] / row['pqh']:.1f} | {row['scipy_errors']}"
               f"{' (' + codes + ')' if codes else ''} | {row['scipy_wrong']} | {row['pqh_wrong']} |")
     print(f"\nmedians of {arguments.rounds} rounds, one thread each; pqh results outside their proved bracket: "
