@@ -108,7 +108,8 @@ def test_the_certificate_bracket_holds_the_exact_quality():
         result = pqh.quality(points)
         exact = pqh.exact(points)
         assert result.lower_bound <= exact.quality <= result.upper_bound
-        assert abs(result.quality - exact.quality) <= result.error_bound + 1e-16
+        # exact.quality is the exact value rounded to a double: half an ulp more.
+        assert abs(result.quality - exact.quality) <= result.error_bound + abs(exact.quality) * 2.0**-53
 
 
 def test_a_flat_set_is_not_full_dimensional():
