@@ -26,7 +26,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--seed", type=int, default=None)
     parser.add_argument("--sets", type=int, default=2000)
-    parser.add_argument("--rounds", type=int, default=9)
+    parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--algorithm", default=None)
     arguments = parser.parse_args()
@@ -41,7 +41,7 @@ def main():
     print("|---|---|---|---|")
     for threads in arguments.threads:
         python_rates, cpp_rates = [], []
-        for round_index in range(arguments.rounds):
+        for round_index in range(arguments.repeats):
             order = ("python", "cpp") if round_index % 2 == 0 else ("cpp", "python")
             for side in order:
                 if side == "python":
@@ -53,7 +53,7 @@ def main():
                     cpp_rates.append(len(sets) / seconds)
         python_rate, cpp_rate = statistics.median(python_rates), statistics.median(cpp_rates)
         print(f"| {threads} | {python_rate:,.0f} | {cpp_rate:,.0f} | {python_rate / cpp_rate:.3f} |", flush=True)
-    print(f"\nmedians of {arguments.rounds} rounds")
+    print(f"\nmedians of {arguments.repeats} rounds")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """pqh.quality_batch against scipy.spatial.ConvexHull, what a Python user would otherwise write.
 
-    PYTHONPATH=build/default/python /usr/bin/python3 python/bench/bench_scipy.py [--seed S] [--rounds R]
+    PYTHONPATH=build/default/python /usr/bin/python3 python/bench/bench_scipy.py [--seed S] [--repeats R]
 
 The peer is `-ConvexHull(points).equations[:, -1].max()`: the smallest distance from the origin to a
 facet plane (qhull's default options, as scipy runs them). That is Q when the origin is inside;
@@ -106,7 +106,7 @@ def run(name, sets, rounds):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--seed", type=int, default=None, help="seed of the grasp draws (default: random, printed)")
-    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--table1", type=int, default=300, help="sets in the Table I mix")
     parser.add_argument("--fig6", type=int, default=40, help="4 x 32 grasps")
     arguments = parser.parse_args()
@@ -114,8 +114,8 @@ def main():
     print(f"seed {seed}; pqh {pqh.DEFAULT_ALGORITHM} from {pqh.__file__}; scipy {scipy.__version__}, "
           f"numpy {np.__version__}, Python {sys.version.split()[0]}", flush=True)
     rng = np.random.default_rng(seed)
-    rows = [run("table1", table1_mix(arguments.table1, rng), arguments.rounds),
-            run("fig6", fig6_sets(arguments.fig6, rng), arguments.rounds)]
+    rows = [run("table1", table1_mix(arguments.table1, rng), arguments.repeats),
+            run("fig6", fig6_sets(arguments.fig6, rng), arguments.repeats)]
     print()
     print("| input | sets | points | force closure (exact) | exact Q within 1e-9 s of 0 | pqh.quality_batch (s) "
           "| scipy ConvexHull (s) | scipy / pqh | scipy QhullErrors | scipy wrong decisions | pqh wrong decisions |")
@@ -126,7 +126,7 @@ def main():
               f"| {row['pqh']:.4f} "
               f"| {row['scipy']:.4f} | {row['scipy'] / row['pqh']:.1f} | {row['scipy_errors']}"
               f"{' (' + codes + ')' if codes else ''} | {row['scipy_wrong']} | {row['pqh_wrong']} |")
-    print(f"\nmedians of {arguments.rounds} rounds, one thread each; pqh results outside their proved bracket: "
+    print(f"\nmedians of {arguments.repeats} rounds, one thread each; pqh results outside their proved bracket: "
           f"{sum(row['pqh_outside_bracket'] for row in rows)}")
 
 
