@@ -51,9 +51,10 @@ endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/interpreter.txt "${Python3_EXECUTABLE}\n")
 
 if(PQH_INSTALL)
-  # The package goes to <prefix>/lib/pqh/python/pqh; install then registers that directory with a
-  # pqh.pth file (see install_pth.cmake) so that the interpreter it was built for, and the python3
-  # on PATH when that is another build of the same Python version, import it.
+  # The package goes to <prefix>/lib/pqh/python/pqh; an install into the configured prefix then
+  # registers that directory with a pqh.pth file (see install_pth.cmake) so that the interpreter it
+  # was built for, and the python3 on PATH when that is another build of the same Python version,
+  # import it. `cmake --install --prefix OTHER` (a staging copy) registers nothing.
   set(PQH_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/pqh/python CACHE STRING
       "Where the pqh package is installed, relative to the prefix")
   option(PQH_PYTHON_REGISTER "On install, write pqh.pth into the site-packages of the Python(s) that can load the module" ON)
@@ -67,6 +68,7 @@ if(PQH_INSTALL)
   if(PQH_PYTHON_REGISTER)
     install(CODE "
       set(PQH_BUILD_PYTHON \"${Python3_EXECUTABLE}\")
+      set(PQH_CONFIGURED_PREFIX \"${CMAKE_INSTALL_PREFIX}\")
       set(PQH_PACKAGE_PARENT \"${PQH_PACKAGE_PARENT}\")
       set(PQH_PTH_STAGING \"${CMAKE_CURRENT_BINARY_DIR}/pth\")
       include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_pth.cmake\")")

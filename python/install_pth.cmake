@@ -14,13 +14,24 @@
 #   link to the build interpreter's numpy package, which is a build for the same ABI. A numpy the
 #   user installs into that interpreter later comes first on sys.path (site-packages precede .pth
 #   entries), so the link never shadows it.
-# - With DESTDIR set (staged installs, packaging), nothing outside the staged prefix is written.
+# - With DESTDIR set (packaging), or into a prefix other than the configured CMAKE_INSTALL_PREFIX
+#   (`cmake --install --prefix STAGE`, as the consumer test does), nothing outside the prefix is
+#   written.
 if(NOT IS_ABSOLUTE "${PQH_PACKAGE_PARENT}")
   message(FATAL_ERROR "pqh: the Python package directory must be absolute: ${PQH_PACKAGE_PARENT}")
 endif()
 if(DEFINED ENV{DESTDIR} AND NOT "$ENV{DESTDIR}" STREQUAL "")
   message(STATUS "pqh: DESTDIR set: add ${PQH_PACKAGE_PARENT} to PYTHONPATH (no pqh.pth written)")
   return()
+endif()
+if(DEFINED PQH_CONFIGURED_PREFIX)
+  get_filename_component(pqh_configured "${PQH_CONFIGURED_PREFIX}" REALPATH)
+  get_filename_component(pqh_installing "${CMAKE_INSTALL_PREFIX}" REALPATH)
+  if(NOT pqh_configured STREQUAL pqh_installing)
+    message(STATUS "pqh: installing into ${CMAKE_INSTALL_PREFIX}, not the configured prefix ${PQH_CONFIGURED_PREFIX}: "
+                   "add ${PQH_PACKAGE_PARENT} to PYTHONPATH (no pqh.pth written)")
+    return()
+  endif()
 endif()
 
 set(pqh_query [=[
