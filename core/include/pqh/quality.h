@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pqh/certify.h"
 #include "pqh/points.h"
 #include "pqh/status.h"
 
@@ -141,12 +142,18 @@ struct Result {
   /// p[witness_indices[i]].
   std::vector<std::int32_t> witness_indices;
   std::vector<double> witness_weights;
+  /// With a witness: the outward normal u of a half-space u . x <= h that holds every point, from
+  /// Wolfe's certificate, so that Q <= h / |u| (certify() tries it).
+  Eigen::VectorXd witness_normal;
   /// The paper's Definition 4 distance: min over facets visible from the origin of the facet
   /// offset |o(F, 0)| (nearest vertex when the projection misses the facet); equals |quality| inside.
   /// NaN when no hull was built (pqh_fast's outside path).
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;        ///< filled when Options::keep_hull
+  /// The final (partial) hull as certify() reads it; empty when the run built none (outside and
+  /// flat endings prove their bracket from the witness and nearest_normal instead).
+  Surface surface;
   /// Outside points the engine set aside because adding them would pinch the hull (see
   /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points, and
   /// error_bound covers what the skipped ones could change.
@@ -180,7 +187,9 @@ class Observer {
 /// @return status ok; invalid_input (bad matrix); not_full_dimensional (affine rank < d; quality 0 when
 ///         the origin lies in the flat hull, else -distance); iteration_limit; numerical_failure.
 /// @pre none: never throws or aborts on input.
-Result quality(const Points& points, Algorithm algorithm, const Options& options = {},
+/// The default algorithm is DESIGN.md's: the fastest whose answers are certified on the whole
+/// corpus (pqh_fast).
+Result quality(const Points& points, Algorithm algorithm = Algorithm::pqh_fast, const Options& options = {},
                Observer* observer = nullptr);
 
 }  // namespace pqh
