@@ -9,6 +9,14 @@ add_library(pqh::io ALIAS pqh_io)
 target_include_directories(pqh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(pqh_io PUBLIC pqh_core PRIVATE nlohmann_json::nlohmann_json pqh_warnings)
 
+# pqh::mesh: closed triangle meshes (OFF, OBJ, STL, PLY) read and checked by CGAL, and grasps sampled
+# on them. CGAL stays inside io/mesh.cpp, the only CGAL translation unit of tools/.
+find_package(CGAL REQUIRED)
+add_library(pqh_mesh io/mesh.cpp io/mesh_grasp.cpp)
+add_library(pqh::mesh ALIAS pqh_mesh)
+target_include_directories(pqh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(pqh_mesh PUBLIC pqh_core PRIVATE CGAL::CGAL pqh_warnings)
+
 add_subdirectory(peer)
 add_subdirectory(bench)
 
@@ -24,6 +32,6 @@ if(PQH_BUILD_TOOLS)
     pqh/cmd_grasp.cpp
     pqh/cmd_bench.cpp
   )
-  target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_qhull_peer pqh_bench
+  target_link_libraries(pqh PRIVATE pqh_core pqh_oracle pqh_io pqh_mesh pqh_qhull_peer pqh_bench
                         nlohmann_json::nlohmann_json CLI11::CLI11 pqh_warnings)
 endif()

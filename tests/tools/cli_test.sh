@@ -81,6 +81,66 @@ printf '' >"$work/in"
 expect_bad stream-empty "the stream holds no point set" -- quality --stream -
 expect_bad threads-zero "--threads" -- quality --threads 0 -
 
+# pqh grasp --mesh: every good object of corpus/meshes/ gives a grasp that pqh quality reads, and
+# every broken file exits 2 with its reason.
+meshes="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../corpus/meshes" && pwd)"
+for object in 20mm-xyz-cube.stl cylinder.stl busted.STL angle_block.STL featuretype.STL idler_riser.STL \
+              tetrahedron.stl box.obj negative_indices.obj tube.obj comments.off whitespace.off cube_inward.off \
+              cube_mixed_orientation.off cube_ascii.ply cube_binary.ply; do
+  if "$pqh" grasp --mesh "$meshes/$object" --contacts 4 --edges 8 --seed 1 2>"$work/err" >"$work/mesh.txt" &&
+     "$pqh" quality - <"$work/mesh.txt" >"$work/mesh.json" 2>>"$work/err" && grep -q '"quality":' "$work/mesh.json" &&
+     [ "$(sed -n 2p "$work/mesh.txt")" = 32 ]; then
+    passes=$((passes + 1))
+  else
+    fail "grasp --mesh $object: $(head -c 300 "$work/err")"
+  fi
+done
+: >"$work/in"
+expect_bad mesh-empty-obj "empty.obj: empty: the file holds no vertices and no faces" -- grasp --mesh "$meshes/empty.obj"
+expect_bad mesh-empty-stl "empty.stl: empty: the file holds no vertices and no faces" -- grasp --mesh "$meshes/empty.stl"
+expect_bad mesh-soup "soup.stl: open surface" -- grasp --mesh "$meshes/soup.stl"
+expect_bad mesh-teapot "teapot.stl: open surface" -- grasp --mesh "$meshes/teapot.stl"
+expect_bad mesh-multibody "multibody.stl: several bodies" -- grasp --mesh "$meshes/multibody.stl"
+expect_bad mesh-rabbit "rabbit.obj: several bodies" -- grasp --mesh "$meshes/rabbit.obj"
+expect_bad mesh-not-convex "not_convex.obj: non-manifold surface" -- grasp --mesh "$meshes/not_convex.obj"
+expect_bad mesh-notenoughindices "notenoughindices.obj: face 0 has 2 vertices" -- grasp --mesh "$meshes/notenoughindices.obj"
+expect_bad mesh-zero-index "face index 0 (OBJ indices start at 1)" -- grasp --mesh "$meshes/zero_index.obj"
+expect_bad mesh-index-range-obj "refers to vertex 8, but the file has 8 vertices" -- grasp --mesh "$meshes/index_out_of_range.obj"
+expect_bad mesh-negative-obj "a negative index" -- grasp --mesh "$meshes/negative_index_before_first.obj"
+expect_bad mesh-degenerate "uses one vertex twice" -- grasp --mesh "$meshes/degenerate_face.obj"
+expect_bad mesh-index-range-off "refers to vertex 9, but the file has 8 vertices" -- grasp --mesh "$meshes/index_out_of_range.off"
+expect_bad mesh-negative-off "negative vertex index -1" -- grasp --mesh "$meshes/negative_index.off"
+expect_bad mesh-inf "'1e999' overflows a double" -- grasp --mesh "$meshes/inf_vertex.off"
+expect_bad mesh-nan "NaN or Inf" -- grasp --mesh "$meshes/nan_vertex.stl"
+expect_bad mesh-huge-count "asks for 2000000000 vertices" -- grasp --mesh "$meshes/huge_count.off"
+expect_bad mesh-binary-off "binary OFF is not supported" -- grasp --mesh "$meshes/binary.off"
+expect_bad mesh-self-intersecting "the surface intersects itself" -- grasp --mesh "$meshes/self_intersecting.off"
+expect_bad mesh-zero-volume "zero volume" -- grasp --mesh "$meshes/zero_volume.off"
+expect_bad mesh-truncated "neither ASCII STL" -- grasp --mesh "$meshes/truncated.stl"
+expect_bad mesh-ply-list "list count type 'uint' is not supported" -- grasp --mesh "$meshes/wide_list_count.ply"
+expect_bad mesh-ply-element "claims 99999999999 items" -- grasp --mesh "$meshes/huge_element.ply"
+expect_bad mesh-missing "cannot open file" -- grasp --mesh "$work/none.stl"
+expect_bad mesh-extension "unknown mesh format" -- grasp --mesh "$meshes/README.md"
+expect_bad mesh-and-object "excludes" -- grasp --mesh "$meshes/box.obj" --object bar
+expect_bad mesh-odd-antipodal "3 is odd" -- grasp --mesh "$meshes/box.obj" --sampler antipodal --contacts 3
+expect_bad antipodal-object "--sampler antipodal needs --mesh" -- grasp --object bar --sampler antipodal
+# An inward-facing mesh is reoriented, and stderr says so; the seed reproduces the bytes.
+"$pqh" grasp --mesh "$meshes/cube_inward.off" --seed 4 >"$work/inward.txt" 2>"$work/err"
+grep -q "faces pointed inward; reversed them to face outward" "$work/err" && passes=$((passes + 1)) || fail "inward note: $(cat "$work/err")"
+"$pqh" grasp --mesh "$meshes/cube_inward.off" --seed 4 2>/dev/null | cmp -s - "$work/inward.txt" && passes=$((passes + 1)) || fail "grasp --mesh: not deterministic"
+"$pqh" grasp --mesh "$meshes/cube_inward.off" --seed 5 2>/dev/null | cmp -s - "$work/inward.txt" && fail "grasp --mesh: seed ignored" || passes=$((passes + 1))
+# The JSON names the units and pqh quality reads it; --unit-scale scales lengths and torque_scale
+# alike, so the quality stays the same.
+"$pqh" grasp --mesh "$meshes/20mm-xyz-cube.stl" --json --seed 2 >"$work/mm.json"
+grep -q '"scale": "as in the file"' "$work/mm.json" && passes=$((passes + 1)) || fail "grasp --mesh --json: no scale"
+"$pqh" grasp --mesh "$meshes/20mm-xyz-cube.stl" --json --seed 2 --unit-scale 0.001 >"$work/m.json"
+grep -q '"scale": "file units x 0.001"' "$work/m.json" && passes=$((passes + 1)) || fail "grasp --unit-scale: scale $(grep scale "$work/m.json")"
+q_mm=$("$pqh" quality "$work/mm.json" | grep -o '"quality":[^,]*' | cut -d: -f2)
+q_m=$("$pqh" quality "$work/m.json" | grep -o '"quality":[^,]*' | cut -d: -f2)
+if awk -v a="$q_mm" -v b="$q_m" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-9) }'; then passes=$((passes + 1)); else fail "unit scale changes the quality: $q_mm vs $q_m"; fi
+"$pqh" grasp --mesh "$meshes/box.obj" --sampler antipodal --contacts 4 --edges 8 --seed 1 | "$pqh" quality - | grep -q '"force_closure":true' &&
+  passes=$((passes + 1)) || fail "two antipodal pairs on the cube are not force closure"
+
 # --help exits 0 for every subcommand.
 for command in quality exact check grasp bench; do
   "$pqh" "$command" --help >/dev/null 2>&1 && passes=$((passes + 1)) || fail "$command --help"

@@ -62,12 +62,17 @@ GraspFile parse_grasp_json(std::string_view text) {
     return file;
   }
   static const std::set<std::string> known = {"contacts", "friction", "edges", "model",
-                                              "torque_scale", "wrench_set", "torsion"};
+                                              "torque_scale", "wrench_set", "torsion", "scale"};
   for (const auto& item : document.items()) {
     if (!known.count(item.key())) {
       file.outcome = Outcome::invalid("grasp JSON: unknown field '" + item.key() + "'");
       return file;
     }
+  }
+  // "scale" says which units a mesh grasp's lengths are in (pqh grasp --mesh); it is not used.
+  if (document.contains("scale") && !document["scale"].is_string()) {
+    file.outcome = Outcome::invalid("scale: expected a string such as \"as in the file\"");
+    return file;
   }
   Grasp& grasp = file.grasp;
   if (!document.contains("contacts") || !document["contacts"].is_array()) {

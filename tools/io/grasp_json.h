@@ -1,7 +1,8 @@
 #pragma once
 // Grasp JSON files (DESIGN.md): {"contacts":[{"position":[x,y,z],"normal":[nx,ny,nz]}...],
 // "friction":0.5, "edges":8, "model":"hard"|"frictionless"|"soft", "torque_scale":1.0,
-// "wrench_set":"union"|"minkowski", "torsion":0.1}. Unknown keys are refused, so a misspelt
+// "wrench_set":"union"|"minkowski", "torsion":0.1, "scale":"as in the file"}; "scale" names a mesh
+// grasp's units and is informational. Unknown keys are refused, so a misspelt
 // field never silently falls back to its default.
 
 #include <string>

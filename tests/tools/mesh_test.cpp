@@ -1,0 +1,264 @@
+// Tests for tools/io/mesh.cpp: every broken file of corpus/meshes/ is refused with its reason, and
+// every good object's volume and centre of mass match an independent computation written here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "mesh.h"
+
+namespace pqh::io {
+namespace {
+
+std::string corpus(const std::string& name) { return std::string(PQH_SOURCE_DIR) + "/corpus/meshes/" + name; }
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// A file name as a test name: letters and digits, the rest '_'.
+std::string test_name(std::string file) {
+  for (char& c : file) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return file;
+}
+
+// ---- refusals -----------------------------------------------------------------------------------
+
+struct Broken {
+  const char* file;
+  const char* reason;  // a substring of the one-line message
+};
+
+class BrokenFile : public ::testing::TestWithParam<Broken> {};
+
+TEST_P(BrokenFile, IsRefusedWithItsReason) {
+  const MeshFile file = read_mesh_file(corpus(GetParam().file));
+  ASSERT_EQ(file.outcome.status, Status::invalid_input) << GetParam().file;
+  EXPECT_NE(file.outcome.message.find(GetParam().reason), std::string::npos)
+      << GetParam().file << ": " << file.outcome.message;
+  EXPECT_EQ(file.outcome.message.find('\n'), std::string::npos) << "one line";
+  EXPECT_EQ(file.mesh.triangles.cols(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, BrokenFile,
+    ::testing::Values(
+        Broken{"empty.obj", "empty: the file holds no vertices and no faces"},
+        Broken{"empty.stl", "empty: the file holds no vertices and no faces"},
+        Broken{"soup.stl", "open surface: 300 edges bound only one face"},
+        Broken{"teapot.stl", "open surface: 64 edges bound only one face"},
+        Broken{"multibody.stl", "several bodies: the file holds 2 separate surfaces"},
+        Broken{"rabbit.obj", "several bodies: the file holds 9 separate surfaces"},
+        Broken{"not_convex.obj", "non-manifold surface: an edge at"},
+        Broken{"notenoughindices.obj", "face 0 has 2 vertices; a face needs at least 3"},
+        Broken{"zero_index.obj", "line 9: face index 0 (OBJ indices start at 1)"},
+        Broken{"index_out_of_range.obj", "face 11 refers to vertex 8, but the file has 8 vertices"},
+        Broken{"negative_index_before_first.obj", "face 11 refers to a vertex before the first (a negative index)"},
+        Broken{"degenerate_face.obj", "face 5 uses one vertex twice"},
+        Broken{"index_out_of_range.off", "line 16: face refers to vertex 9, but the file has 8 vertices"},
+        Broken{"negative_index.off", "line 10: face with a negative vertex index -1"},
+        Broken{"inf_vertex.off", "line 6: the number '1e999' overflows a double (Inf)"},
+        Broken{"huge_count.off", "the file asks for 2000000000 vertices, more than the limit of 15"},
+        Broken{"binary.off", "binary OFF is not supported"},
+        Broken{"self_intersecting.off", "the surface intersects itself"},
+        Broken{"zero_volume.off", "zero volume"},
+        Broken{"nan_vertex.stl", "vertex 3 has a coordinate that is NaN or Inf (0 0 nan)"},
+        Broken{"truncated.stl", "neither ASCII STL (no 'solid') nor binary STL (1000 triangles need 50084 bytes"},
+        Broken{"wide_list_count.ply", "list count type 'uint' is not supported"},
+        Broken{"huge_element.ply", "element 'vertex' claims 99999999999 items, more than the file's 116 bytes"}),
+    [](const auto& test) { return test_name(test.param.file); });
+
+TEST(ReadMeshFile, RefusesAnUnknownExtensionAndAMissingFile) {
+  EXPECT_NE(read_mesh_file(corpus("README.md")).outcome.message.find("unknown mesh format"), std::string::npos);
+  EXPECT_EQ(read_mesh_file(corpus("no-such-file.stl")).outcome.message, "cannot open file");
+}
+
+TEST(ReadMesh, RefusesBlankBytesInEveryFormat) {
+  for (const MeshFormat format : {MeshFormat::off, MeshFormat::obj, MeshFormat::stl, MeshFormat::ply}) {
+    EXPECT_EQ(read_mesh("", format).outcome.message, "empty: the file holds no data") << to_string(format);
+    EXPECT_EQ(read_mesh(" \n\t\n", format).outcome.message, "empty: the file holds no data") << to_string(format);
+  }
+}
+
+TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {
+  MeshFormat format{};
+  ASSERT_TRUE(mesh_format_of("parts/featuretype.STL", format));
+  EXPECT_EQ(format, MeshFormat::stl);
+  ASSERT_TRUE(mesh_format_of("a.b/box.Obj", format));
+  EXPECT_EQ(format, MeshFormat::obj);
+  EXPECT_FALSE(mesh_format_of("box", format));
+  EXPECT_FALSE(mesh_format_of("box.gltf", format));
+}
+
+// ---- limits, each on both sides -----------------------------------------------------------------
+
+TEST(MeshLimits, BoundTheBytesTheFacesAndTheOverlappingPairs) {
+  const std::string cube = bytes_of(corpus("cube_ascii.ply"));
+  MeshLimits limits;
+  limits.max_bytes = static_cast<std::int64_t>(cube.size());
+  EXPECT_TRUE(read_mesh(cube, MeshFormat::ply, limits).outcome.is_ok());
+  limits.max_bytes -= 1;
+  EXPECT_NE(read_mesh(cube, MeshFormat::ply, limits).outcome.message.find("more than the limit of"), std::string::npos);
+
+  limits = MeshLimits{};
+  limits.max_faces = 6;  // the PLY cube has 6 quadrilaterals
+  EXPECT_TRUE(read_mesh(cube, MeshFormat::ply, limits).outcome.is_ok());
+  limits.max_faces = 5;
+  EXPECT_NE(read_mesh(cube, MeshFormat::ply, limits).outcome.message.find("asks for 6 faces, more than the limit of 5"),
+            std::string::npos);
+
+  // The cube's 12 triangles: each overlaps the boxes of its neighbours, 42 pairs in all.
+  limits = MeshLimits{};
+  limits.max_overlapping_pairs = 1000;
+  EXPECT_TRUE(read_mesh(cube, MeshFormat::ply, limits).outcome.is_ok());
+  limits.max_overlapping_pairs = 10;
+  EXPECT_NE(read_mesh(cube, MeshFormat::ply, limits).outcome.message.find("too many overlapping triangles"),
+            std::string::npos);
+}
+
+// A tetrahedron whose last face names a copy of vertex 3 moved by `offset` along x.
+std::string tetrahedron_with_copy(double offset) {
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" << offset << " 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 4\n";
+  return off.str();
+}
+
+TEST(MergeTolerance, JoinsCopiesWithinTwoToTheMinus20OfTheSizeAndNoFarther) {
+  constexpr double kTolerance = 0x1p-20;  // of the largest coordinate, 1 here
+  const MeshFile near = read_mesh(tetrahedron_with_copy(0.5 * kTolerance), MeshFormat::off);
+  ASSERT_TRUE(near.outcome.is_ok()) << near.outcome.message;
+  EXPECT_EQ(near.mesh.vertices.cols(), 4);
+  ASSERT_EQ(near.mesh.notes.size(), 1u);
+  EXPECT_NE(near.mesh.notes[0].find("merged 1 vertices"), std::string::npos);
+  const MeshFile far = read_mesh(tetrahedron_with_copy(2.0 * kTolerance), MeshFormat::off);
+  EXPECT_NE(far.outcome.message.find("open surface"), std::string::npos) << far.outcome.message;
+  const MeshFile exact = read_mesh(tetrahedron_with_copy(0.0), MeshFormat::off);
+  ASSERT_TRUE(exact.outcome.is_ok());
+  EXPECT_TRUE(exact.mesh.notes.empty()) << "an exact copy is merged silently";
+}
+
+// ---- good objects -------------------------------------------------------------------------------
+
+// Volume and centre of mass by the divergence theorem in another form than the reader's
+// tetrahedra: V = sum over faces of the flux of (x, 0, 0), and c_i = (1 / 2V) times the flux of
+// x_i^2 e_i. On a triangle of area A a quadratic integrates exactly as
+// A/6 (x1^2 + x2^2 + x3^2 + x1 x2 + x2 x3 + x3 x1). Positive only for outward faces.
+struct Moments {
+  double volume{0.0};
+  Eigen::Vector3d centre{Eigen::Vector3d::Zero()};
+};
+
+Moments flux_moments(const Mesh& mesh) {
+  Moments m;
+  Eigen::Vector3d second = Eigen::Vector3d::Zero();
+  for (Eigen::Index t = 0; t < mesh.triangles.cols(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.col(mesh.triangles(0, t));
+    const Eigen::Vector3d b = mesh.vertices.col(mesh.triangles(1, t));
+    const Eigen::Vector3d c = mesh.vertices.col(mesh.triangles(2, t));
+    const Eigen::Vector3d area_normal = 0.5 * (b - a).cross(c - a);  // A n
+    m.volume += area_normal.x() * (a.x() + b.x() + c.x()) / 3.0;
+    for (int i = 0; i < 3; ++i) {
+      const double quadratic = a[i] * a[i] + b[i] * b[i] + c[i] * c[i] + a[i] * b[i] + b[i] * c[i] + c[i] * a[i];
+      second[i] += area_normal[i] * quadratic / 6.0;
+    }
+  }
+  m.centre = second / (2.0 * m.volume);
+  return m;
+}
+
+struct Good {
+  const char* file;
+  std::int64_t triangles;
+  const char* note;  // a substring of the only note, or "" for none
+};
+
+class GoodObject : public ::testing::TestWithParam<Good> {};
+
+TEST_P(GoodObject, VolumeAndCentreMatchTheDivergenceTheorem) {
+  const MeshFile file = read_mesh_file(corpus(GetParam().file));
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  const Mesh& mesh = file.mesh;
+  EXPECT_EQ(mesh.triangles.cols(), GetParam().triangles);
+  const Moments expected = flux_moments(mesh);
+  const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
+  // Both sums round each face's term by a few ulps of size^3: 1e-12 of size^3 leaves three orders
+  // of magnitude of room for the largest mesh here (3878 faces). The centre divides moments of
+  // that accuracy by the volume, which scales the error by size^3 / V.
+  constexpr double kRelative = 1e-12;
+  const double cube = size * size * size;
+  EXPECT_GT(expected.volume, 0.0) << "faces must face outward";
+  EXPECT_NEAR(mesh.volume, expected.volume, kRelative * cube);
+  EXPECT_LT((mesh.centre_of_mass - expected.centre).norm(), kRelative * size * cube / expected.volume)
+      << mesh.centre_of_mass.transpose() << " vs " << expected.centre.transpose();
+  if (std::strlen(GetParam().note) == 0) {
+    EXPECT_TRUE(mesh.notes.empty()) << mesh.notes.front();
+  } else {
+    ASSERT_EQ(mesh.notes.size(), 1u);
+    EXPECT_NE(mesh.notes[0].find(GetParam().note), std::string::npos) << mesh.notes[0];
+  }
+  EXPECT_GT(mesh.area, 0.0);
+  // Every vertex is used and every index is in range.
+  EXPECT_GE(mesh.triangles.minCoeff(), 0);
+  EXPECT_EQ(mesh.triangles.maxCoeff(), mesh.vertices.cols() - 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, GoodObject,
+    ::testing::Values(Good{"20mm-xyz-cube.stl", 260, ""}, Good{"cylinder.stl", 416, ""},
+                      Good{"busted.STL", 3878, ""}, Good{"angle_block.STL", 704, "merged 46 vertices"},
+                      Good{"featuretype.STL", 3476, "merged 288 vertices"},
+                      Good{"idler_riser.STL", 1572, "merged 21 vertices"}, Good{"tetrahedron.stl", 4, ""},
+                      Good{"box.obj", 12, ""}, Good{"negative_indices.obj", 12, ""}, Good{"tube.obj", 120, ""},
+                      Good{"comments.off", 12, ""}, Good{"whitespace.off", 12, ""},
+                      Good{"cube_inward.off", 12, "faces pointed inward; reversed them to face outward"},
+                      Good{"cube_mixed_orientation.off", 12, "faces were not consistently oriented"},
+                      Good{"cube_ascii.ply", 12, ""}, Good{"cube_binary.ply", 12, ""}),
+    [](const auto& test) { return test_name(test.param.file); });
+
+// Exact values for the solids whose shape is known.
+TEST(GoodObject, CubesAndTheTetrahedronHaveTheirExactVolumeAndCentre) {
+  constexpr double kTolerance = 1e-12;
+  for (const char* name : {"box.obj", "negative_indices.obj", "cube_ascii.ply", "cube_binary.ply", "cube_inward.off",
+                           "cube_mixed_orientation.off"}) {
+    const MeshFile file = read_mesh_file(corpus(name));
+    ASSERT_TRUE(file.outcome.is_ok()) << name << ": " << file.outcome.message;
+    EXPECT_NEAR(file.mesh.volume, 8.0, kTolerance) << name;  // the cube [-1, 1]^3
+    EXPECT_NEAR(file.mesh.area, 24.0, kTolerance) << name;
+    EXPECT_LT(file.mesh.centre_of_mass.norm(), kTolerance) << name;
+  }
+  // comments.off and whitespace.off: a cube of edge 2 * 1.154701 turned 45 degrees about z.
+  const double edge = 2.0 * 1.154701;
+  for (const char* name : {"comments.off", "whitespace.off"}) {
+    const MeshFile file = read_mesh_file(corpus(name));
+    ASSERT_TRUE(file.outcome.is_ok()) << name;
+    EXPECT_NEAR(file.mesh.volume, edge * edge * edge, 1e-4) << name;  // the file's 7 digits
+    EXPECT_LT(file.mesh.centre_of_mass.norm(), kTolerance) << name;
+  }
+  const MeshFile tetrahedron = read_mesh_file(corpus("tetrahedron.stl"));
+  ASSERT_TRUE(tetrahedron.outcome.is_ok());
+  EXPECT_NEAR(tetrahedron.mesh.volume, 1.0 / 6.0, kTolerance);
+  EXPECT_LT((tetrahedron.mesh.centre_of_mass - Eigen::Vector3d::Constant(0.25)).norm(), kTolerance);
+}
+
+TEST(ScaleMesh, ScalesLengthsAreasAndVolume) {
+  MeshFile file = read_mesh_file(corpus("tetrahedron.stl"));
+  ASSERT_TRUE(file.outcome.is_ok());
+  const Mesh before = file.mesh;
+  scale_mesh(file.mesh, 0.001);
+  EXPECT_DOUBLE_EQ(file.mesh.volume, before.volume * 1e-9);
+  EXPECT_DOUBLE_EQ(file.mesh.area, before.area * 1e-6);
+  EXPECT_DOUBLE_EQ(file.mesh.vertices(2, 3), before.vertices(2, 3) * 0.001);
+  EXPECT_DOUBLE_EQ(file.mesh.centre_of_mass.x(), 0.25 * 0.001);
+}
+
+}  // namespace
+}  // namespace pqh::io
