@@ -36,6 +36,8 @@ pqh_add_fuzzer(parse LIBS pqh_io)
 pqh_add_fuzzer(quality_diff DEGENERACY_MUTATOR)
 pqh_add_fuzzer(lemmas DEGENERACY_MUTATOR)
 pqh_add_fuzzer(grasp_diff)
+# mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh.cpp).
+pqh_add_fuzzer(mesh_parse LIBS pqh_mesh)
 
 # Encodes qhull point files as codec.h bytes for the geometric targets' seed corpora.
 if(NOT PQH_LIBFUZZER)

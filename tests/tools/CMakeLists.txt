@@ -17,3 +17,4 @@ pqh_add_test(tools_bench_batch_test bench_batch_test.cpp LIBS pqh_bench)
 # The mesh reader and mesh grasps (tools/io/mesh*.cpp), on the files of corpus/meshes/.
 pqh_add_test(tools_mesh_test mesh_test.cpp LIBS pqh_mesh)
 pqh_add_test(tools_mesh_grasp_test mesh_grasp_test.cpp LIBS pqh_mesh pqh_core)
+pqh_add_test(tools_bench_meshes_test bench_meshes_test.cpp LIBS pqh_bench pqh_mesh)

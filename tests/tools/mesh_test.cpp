@@ -146,6 +146,45 @@ TEST(MergeTolerance, JoinsCopiesWithinTwoToTheMinus20OfTheSizeAndNoFarther) {
   EXPECT_TRUE(exact.mesh.notes.empty()) << "an exact copy is merged silently";
 }
 
+// A closed prism over a polygon of `corners` corners alternating between radius 1 and `inner`:
+// its two caps are that polygon, its sides rectangles.
+std::string prism(int corners, double inner) {
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << 2 * corners << ' ' << corners + 2 << " 0\n";
+  for (int z = 0; z < 2; ++z) {
+    for (int i = 0; i < corners; ++i) {
+      const double radius = i % 2 == 0 ? 1.0 : inner;
+      const double angle = 2.0 * M_PI * i / corners;
+      off << radius * std::cos(angle) << ' ' << radius * std::sin(angle) << ' ' << z << '\n';
+    }
+  }
+  off << corners;
+  for (int i = corners - 1; i >= 0; --i) off << ' ' << i;  // the bottom, seen from below
+  off << '\n' << corners;
+  for (int i = 0; i < corners; ++i) off << ' ' << corners + i;
+  off << '\n';
+  for (int i = 0; i < corners; ++i) {
+    const int j = (i + 1) % corners;
+    off << "4 " << i << ' ' << j << ' ' << corners + j << ' ' << corners + i << '\n';
+  }
+  return off.str();
+}
+
+TEST(Triangulate, FansConvexAndStarShapedCapsAndRefusesAStar) {
+  // inner 0.95: a convex 10-gon; 0.7: non-convex, but an inner corner sees every other; 0.3: a star
+  // that no corner fans.
+  const MeshFile convex = read_mesh(prism(10, 0.95), MeshFormat::off);
+  ASSERT_TRUE(convex.outcome.is_ok()) << convex.outcome.message;
+  EXPECT_EQ(convex.mesh.triangles.cols(), 2 * 8 + 2 * 10);
+  const MeshFile fanned = read_mesh(prism(10, 0.7), MeshFormat::off);
+  ASSERT_TRUE(fanned.outcome.is_ok()) << fanned.outcome.message;
+  const MeshFile star = read_mesh(prism(10, 0.3), MeshFormat::off);
+  EXPECT_NE(star.outcome.message.find("face 0: a polygon of 10 corners that no corner fans into triangles"),
+            std::string::npos)
+      << star.outcome.message;
+}
+
 // ---- good objects -------------------------------------------------------------------------------
 
 // Volume and centre of mass by the divergence theorem in another form than the reader's

@@ -11,9 +11,12 @@ add_library(pqh_bench
   report.cpp
   markdown.cpp
   plot.cpp
+  meshes.cpp
 )
 add_library(pqh::bench ALIAS pqh_bench)
 target_include_directories(pqh_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(pqh_bench PUBLIC pqh_core pqh_oracle pqh_qhull_peer nlohmann_json::nlohmann_json
-                      Threads::Threads PRIVATE pqh_warnings)
+                      Threads::Threads PRIVATE pqh_mesh pqh_warnings)
+# The meshes experiment's default folder (pqh bench --meshes DIR overrides it).
+target_compile_definitions(pqh_bench PUBLIC PQH_MESH_DIR="${PROJECT_SOURCE_DIR}/corpus/meshes")

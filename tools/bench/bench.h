@@ -189,6 +189,8 @@ struct Sizes {
   int table1_rounds{0};
   int batch_inputs{0};
   int batch_rounds{0};
+  int mesh_grasps{0};  ///< grasps per object and k of the meshes experiment
+  std::vector<int> mesh_edges;
 };
 
 /// The whole run's settings.
@@ -203,6 +205,8 @@ struct Plan {
   Tolerance tolerance;
   std::string failure_dir;  ///< where a failing case's points are written (empty: nowhere)
   std::optional<Sizes> sizes;  ///< input counts other than those sizes_for() derives (tests)
+  /// The meshes experiment's objects: files of this folder, by name (kMeshObjects).
+  std::string mesh_dir{PQH_MESH_DIR};
   std::ostream* log{nullptr};  ///< progress lines (stderr in the CLI)
 };
 
@@ -227,7 +231,7 @@ struct Experiment {
   double seconds{0.0};  ///< wall time of the whole experiment
 };
 
-/// "fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch".
+/// "fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch", "meshes".
 std::span<const std::string_view> experiment_names();
 
 /// Runs one experiment. @throws std::invalid_argument for an unknown name.
@@ -240,6 +244,33 @@ Experiment run_table1(const Plan& plan, ThreadPool& pool);
 /// The batch API's scaling: evaluate_batch() on 4 x 8 bar grasps with 1..plan.threads threads;
 /// every thread count must give the same bits as the checked sequential runs.
 Experiment run_batch(const Plan& plan);
+
+/// The good objects of corpus/meshes/ that the meshes experiment grasps (one of each shape: the
+/// copies of the cube in other formats are left out).
+inline constexpr std::string_view kMeshObjects[] = {
+    "20mm-xyz-cube.stl", "angle_block.STL", "box.obj",   "busted.STL", "comments.off",
+    "cylinder.stl",      "featuretype.STL", "idler_riser.STL", "tube.obj",
+};
+
+/// The meshes experiment: per object of kMeshObjects and k of sizes.mesh_edges, mesh_grasps
+/// 4-contact grasps sampled uniformly by area (the same contacts for every k), torques about the
+/// centre of mass; each case's recipe is the `pqh grasp --mesh` command that prints its points.
+Experiment run_meshes(const Plan& plan, ThreadPool& pool);
+
+/// One row of the meshes experiment's per-object table.
+struct MeshObjectRow {
+  std::string object;
+  int edges{0};
+  int cases{0};
+  int force_closure{0};        ///< checked decisions "fc"
+  int qhull_failures{0};       ///< qhull returned no usable answer
+  int qhull_disagreements{0};  ///< qhull's answer contradicted the oracle or the core beyond tolerance
+  int oracle_checked{0};
+  std::vector<double> median_ratio_seconds;  ///< per core algorithm of the experiment: qhull / ours
+};
+
+/// The per-object rows of a meshes experiment, in case order.
+std::vector<MeshObjectRow> mesh_object_rows(const Experiment& experiment);
 
 /// Runs, checks and summarizes a list of inputs as an experiment's cases (the shared part of
 /// fig3-fig7): timed runs one after another, then oracle checks on `pool`.

@@ -15,7 +15,7 @@ constexpr int kContacts = 4;          // Figs. 6 and 7, Table I
 constexpr double kFriction = 0.5;     // a typical Coulomb coefficient; the paper does not give one
 constexpr int kFig6Edges = 32;
 
-constexpr std::string_view kNames[] = {"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch"};
+constexpr std::string_view kNames[] = {"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch", "meshes"};
 
 // Each shift coordinate is uniform in [-w, w]; the origin is inside the (nearly full) shifted cube
 // when every |shift_i| < 0.5, which has probability (0.5 / w)^6 = 1/2 for w = 0.5 / 2^(-1/6).
@@ -183,6 +183,8 @@ Sizes sizes_for(const Plan& plan) {
   sizes.table1_rounds = plan.quick ? 2 : 3;
   sizes.batch_inputs = plan.quick ? 150 : 300;
   sizes.batch_rounds = plan.quick ? 2 : 3;
+  sizes.mesh_grasps = plan.quick ? 20 : 100;  // the 100 grasps per object
+  sizes.mesh_edges = {8, 32};
   return sizes;
 }
 
@@ -202,6 +204,8 @@ Experiment run_experiment(std::string_view name, const Plan& plan) {
     experiment = run_table1(plan, pool);
   } else if (name == "batch") {
     experiment = run_batch(plan);
+  } else if (name == "meshes") {
+    experiment = run_meshes(plan, pool);
   } else {
     throw std::invalid_argument("unknown experiment '" + std::string(name) + "'");
   }

@@ -139,6 +139,7 @@ std::string markdown_section(const Experiment& e, const RunInfo& info) {
     }
     out << '\n';
   }
+  if (e.name == "meshes" && !e.cases.empty()) out << mesh_objects_markdown(e) << '\n';
   if (!e.throughput.empty()) {
     out << "| loop | algorithm | threads | evaluations | evaluations/s: median [min, max] "
            "| qhull/ours time: median [min, max] | cores used | speedup over 1 thread |\n"
@@ -191,7 +192,7 @@ std::string summary_markdown(const std::vector<Experiment>& experiments, const R
   out << '\n';
   for (const Experiment& e : experiments) {
     out << markdown_section(e, info);
-    if (info.gnuplot.empty() && e.name.rfind("fig", 0) == 0) out << "![" << e.name << "](" << e.name << ".png)\n\n";
+    if (info.gnuplot.empty() && (e.name.rfind("fig", 0) == 0 || e.name == "meshes")) out << "![" << e.name << "](" << e.name << ".png)\n\n";
   }
   return out.str();
 }

@@ -208,7 +208,8 @@ void write_outputs(const std::vector<Experiment>& experiments, RunInfo& info, co
     write(e.name + "_summary.csv", [&](std::ostream& out) { write_summary_csv(e, out); });
     if (!e.throughput.empty()) write(e.name + "_throughput.csv", [&](std::ostream& out) { write_throughput_csv(e, out); });
     write(e.name + ".json", [&](std::ostream& out) { out << to_json(e).dump(1) << '\n'; });
-    const std::string script = gnuplot_script(e);
+    if (e.name == "meshes") write(e.name + "_objects.csv", [&](std::ostream& out) { write_mesh_objects_csv(e, out); });
+    const std::string script = e.name == "meshes" ? meshes_gnuplot_script(e) : gnuplot_script(e);
     if (script.empty()) continue;
     write(e.name + ".gp", [&](std::ostream& out) { out << script; });
     if (!plotting) continue;

@@ -69,6 +69,18 @@ void write_outputs(const std::vector<Experiment>& experiments, RunInfo& info, co
 /// experiments without a figure (table1, batch).
 std::string gnuplot_script(const Experiment& experiment);
 
+/// The meshes experiment's per-object table (meshes_objects.csv): object, edges, cases,
+/// force_closure, force_closure_share, qhull_failures, qhull_disagreements, oracle_checked, and
+/// per core algorithm <name>_median_ratio_seconds.
+void write_mesh_objects_csv(const Experiment& experiment, std::ostream& out);
+
+/// The same table in Markdown, for summary.md.
+std::string mesh_objects_markdown(const Experiment& experiment);
+
+/// The meshes experiment's plot (meshes.png from meshes_objects.csv): force-closure share, qhull
+/// failures and the median time ratio of the fastest core algorithm, per object and k.
+std::string meshes_gnuplot_script(const Experiment& experiment);
+
 /// True when a gnuplot program runs.
 bool gnuplot_available();
 

@@ -14,6 +14,8 @@
 #include <map>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
@@ -23,9 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -225,15 +225,24 @@ Outcome check_ply(std::string_view bytes) {
   std::string line;
   std::size_t number = 0;
   static const char* const kNarrowCounts[] = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16"};
+  // CGAL reads a vertex's x, y and z from scalar properties and leaves a point unset without them.
+  std::string element;
+  int coordinates = 0;
+  const auto vertex_complete = [&]() {
+    return !(element == "vertex" || element == "vertices") || coordinates == 7;  // bits x, y, z
+  };
   while (std::getline(header, line)) {
     ++number;
     std::istringstream words(line);
     std::string word;
     words >> word;
     if (word == "element") {
+      if (!vertex_complete()) return Outcome::invalid("PLY header: the vertex element lacks scalar x, y and z");
       std::string name;
       std::string count;
       words >> name >> count;
+      element = name;
+      coordinates = 0;
       if (count.empty() || count.size() > 18 || count.find_first_not_of("0123456789") != std::string::npos) {
         return Outcome::invalid("PLY header line " + std::to_string(number) + ": element '" + name +
                                 "' has no valid count");
@@ -254,9 +263,16 @@ Outcome check_ply(std::string_view bytes) {
           return Outcome::invalid("PLY header line " + std::to_string(number) + ": list count type '" + count_type +
                                   "' is not supported (use uchar or ushort)");
         }
+      } else {
+        std::string name;
+        words >> name;
+        if (name == "x") coordinates |= 1;
+        if (name == "y") coordinates |= 2;
+        if (name == "z") coordinates |= 4;
       }
     }
   }
+  if (!vertex_complete()) return Outcome::invalid("PLY header: the vertex element lacks scalar x, y and z");
   return Outcome::success();
 }
 
@@ -424,38 +440,44 @@ void merge_close_vertices(Soup& soup, std::vector<std::string>& notes) {
   double scale = 0.0;
   for (const Point& p : soup.points) scale = std::max({scale, std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
   const double tolerance = kMergeTolerance * scale;
+  const bool exact = !(tolerance >= std::numeric_limits<double>::min());
   using Cell = std::array<std::int64_t, 3>;
-  std::map<Cell, std::size_t> representative;
+  std::map<Cell, std::vector<std::size_t>> representatives;  // one per cell, more only through rounding
   std::vector<Point> kept;
   std::vector<std::size_t> new_index(soup.points.size());
   std::size_t close = 0;
   for (std::size_t i = 0; i < soup.points.size(); ++i) {
     const Point& p = soup.points[i];
     const double coordinates[3] = {p.x(), p.y(), p.z()};
+    // Below the normal range the tolerance underflows: cells are then single doubles, so only
+    // equal points merge and no cell collects many points.
     Cell cell{};
     for (int k = 0; k < 3; ++k) {
-      cell[static_cast<std::size_t>(k)] =
-          tolerance > 0.0 ? static_cast<std::int64_t>(std::floor(coordinates[k] / tolerance)) : 0;
+      cell[static_cast<std::size_t>(k)] = exact ? std::bit_cast<std::int64_t>(coordinates[k] + 0.0)
+                                                : static_cast<std::int64_t>(std::floor(coordinates[k] / tolerance));
     }
     bool merged = false;
     for (int dx = -1; dx <= 1 && !merged; ++dx) {
       for (int dy = -1; dy <= 1 && !merged; ++dy) {
         for (int dz = -1; dz <= 1 && !merged; ++dz) {
-          const auto found = representative.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
-          if (found == representative.end()) continue;
-          const Point& q = kept[found->second];
-          if (std::abs(p.x() - q.x()) <= tolerance && std::abs(p.y() - q.y()) <= tolerance &&
-              std::abs(p.z() - q.z()) <= tolerance) {
-            new_index[i] = found->second;
-            close += p == q ? 0 : 1;
-            merged = true;
+          const auto found = representatives.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (found == representatives.end()) continue;
+          for (const std::size_t k : found->second) {
+            const Point& q = kept[k];
+            if (std::abs(p.x() - q.x()) <= tolerance && std::abs(p.y() - q.y()) <= tolerance &&
+                std::abs(p.z() - q.z()) <= tolerance) {
+              new_index[i] = k;
+              close += p == q ? 0 : 1;
+              merged = true;
+              break;
+            }
           }
         }
       }
     }
     if (merged) continue;
     new_index[i] = kept.size();
-    representative.emplace(cell, kept.size());
+    representatives[cell].push_back(kept.size());
     kept.push_back(p);
   }
   for (auto& polygon : soup.polygons) {
@@ -466,6 +488,54 @@ void merge_close_vertices(Soup& soup, std::vector<std::string>& notes) {
     notes.push_back("merged " + std::to_string(close) + " vertices lying within " + number(tolerance) +
                     " of another (hairline cracks between faces)");
   }
+}
+
+// Polygons become triangle fans from a corner whose fan triangles all turn the polygon's way
+// (its Newell normal): any corner of a convex polygon, a reflex corner of a non-convex quad. A
+// polygon no corner fans is refused rather than handed to a general triangulator, whose cost and
+// robustness on hostile polygons are not bounded.
+Outcome triangulate(Soup& soup) {
+  std::vector<std::vector<std::size_t>> triangles;
+  triangles.reserve(soup.polygons.size());
+  const auto at = [&](std::size_t index) {
+    const Point& p = soup.points[index];
+    return Eigen::Vector3d(p.x(), p.y(), p.z());
+  };
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    const auto& polygon = soup.polygons[f];
+    const std::size_t k = polygon.size();
+    if (k == 3) {
+      triangles.push_back(polygon);
+      continue;
+    }
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // Newell's method
+    for (std::size_t i = 0; i < k; ++i) normal += at(polygon[i]).cross(at(polygon[(i + 1) % k]));
+    if (!(normal.squaredNorm() > 0.0)) {
+      return Outcome::invalid("face " + std::to_string(f) + " is degenerate: its " + std::to_string(k) +
+                              " corners enclose no area");
+    }
+    bool done = false;
+    for (std::size_t root = 0; root < k && !done; ++root) {
+      const Eigen::Vector3d origin = at(polygon[root]);
+      bool turns = true;
+      for (std::size_t i = 1; i + 1 < k && turns; ++i) {
+        const Eigen::Vector3d b = at(polygon[(root + i) % k]) - origin;
+        const Eigen::Vector3d c = at(polygon[(root + i + 1) % k]) - origin;
+        turns = b.cross(c).dot(normal) > 0.0;
+      }
+      if (!turns) continue;
+      for (std::size_t i = 1; i + 1 < k; ++i) {
+        triangles.push_back({polygon[root], polygon[(root + i) % k], polygon[(root + i + 1) % k]});
+      }
+      done = true;
+    }
+    if (!done) {
+      return Outcome::invalid("face " + std::to_string(f) + ": a polygon of " + std::to_string(k) +
+                              " corners that no corner fans into triangles (split it into convex faces)");
+    }
+  }
+  soup.polygons = std::move(triangles);
+  return Outcome::success();
 }
 
 Outcome check_soup(Soup& soup, std::vector<std::string>& notes) {
@@ -531,7 +601,7 @@ Outcome check_soup(Soup& soup, std::vector<std::string>& notes) {
   if (border > 0) {
     return Outcome::invalid("open surface: " + std::to_string(border) + " edges bound only one face (holes)");
   }
-  return Outcome::success();
+  return triangulate(soup);
 }
 
 // True when the bounding boxes of at most `limit` pairs of triangles overlap.
@@ -606,9 +676,6 @@ Outcome check_surface(Soup& soup, const MeshLimits& limits, Mesh& result) {
   SurfaceMesh mesh;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
   if (!CGAL::is_closed(mesh)) return Outcome::invalid("open surface: the mesh has border edges");
-  if (!CGAL::is_triangle_mesh(mesh) && !PMP::triangulate_faces(mesh)) {
-    return Outcome::invalid("a polygonal face cannot be triangulated");
-  }
   auto component = mesh.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:component", 0).first;
   const std::size_t bodies = PMP::connected_components(mesh, component);
   if (bodies > 1) {

@@ -33,8 +33,9 @@ struct MeshLimits {
   /// supported format stores a vertex or a face in fewer than two bytes.
   std::int64_t max_vertices{std::int64_t{1} << 23};
   std::int64_t max_faces{std::int64_t{1} << 23};
-  /// A polygon with more corners than this is not a face of an object mesh.
-  std::int64_t max_face_vertices{std::int64_t{1} << 16};
+  /// A polygon with more corners than this is not a face of an object mesh (and finding the
+  /// corner to fan it from costs up to corners^2).
+  std::int64_t max_face_vertices{256};
   /// Pairs of triangles whose bounding boxes overlap, each of which the self-intersection test
   /// examines: a real mesh has a few per triangle, a hostile fan of thin triangles has n^2 / 2.
   std::int64_t max_overlapping_pairs{std::int64_t{1} << 26};
@@ -57,8 +58,9 @@ struct MeshFile {
 };
 
 /// Reads a mesh from the bytes of a file of the given format; never throws. Exact duplicate
-/// vertices are merged (STL stores each triangle's corners separately), unused vertices dropped,
-/// polygons triangulated, and the faces oriented consistently and outward (a note says so).
+/// vertices are merged (STL stores each triangle's corners separately), and so are vertices within
+/// 2^-20 of the largest coordinate (a note says how many); unused vertices are dropped, polygons
+/// fanned into triangles, and the faces oriented consistently and outward (a note says so).
 /// @return invalid_input with a one-line reason for an empty, damaged, non-manifold, open,
 /// several-body, self-intersecting or zero-volume mesh, NaN/Inf coordinates, bad indices, or a
 /// file beyond the limits.

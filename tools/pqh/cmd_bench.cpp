@@ -29,6 +29,7 @@ struct BenchArguments {
   std::vector<std::string> only;
   std::vector<std::string> algorithms;
   int threads{kDefaultThreads};
+  std::string meshes{PQH_MESH_DIR};
 };
 
 std::string machine() {
@@ -87,6 +88,7 @@ int run(const BenchArguments& a) {
   plan.threads = std::max(1, a.threads);
   plan.failure_dir = a.out + "/failures";
   plan.log = &std::cerr;
+  plan.mesh_dir = a.meshes;
   if (!a.algorithms.empty()) {
     plan.algorithms.clear();
     for (const std::string& name : a.algorithms) {
@@ -105,7 +107,7 @@ int run(const BenchArguments& a) {
   }
   for (const std::string& name : a.only) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError("bench: unknown experiment '" + name + "' (fig3, fig4, fig5, fig6, fig7, table1, batch)");
+      throw InputError("bench: unknown experiment '" + name + "' (fig3, fig4, fig5, fig6, fig7, table1, batch, meshes)");
     }
   }
   bench::RunInfo info;
@@ -157,7 +159,9 @@ void add_bench(CLI::App& app, int& exit_code) {
   command->add_option("--seed", arguments->seed, "Seed of every input (printed per case)")->capture_default_str();
   command->add_option("--out", arguments->out, "Output folder: CSV, JSON, PNG plots, summary.md")
       ->capture_default_str();
-  command->add_option("--only", arguments->only, "Experiments to run: fig3,fig4,fig5,fig6,fig7,table1,batch")
+  command->add_option("--meshes", arguments->meshes, "Folder of the meshes experiment's objects")
+      ->capture_default_str();
+  command->add_option("--only", arguments->only, "Experiments to run: fig3,fig4,fig5,fig6,fig7,table1,batch,meshes")
       ->delimiter(',');
   command->add_option("--algorithms", arguments->algorithms, "Algorithms (default: all; qhull always runs)")
       ->delimiter(',');
