@@ -294,7 +294,9 @@ struct Soup {
 
 // Names what is wrong on the line where CGAL's reader stopped (or the line before, when it
 // stopped at a line's start): a face's out-of-range or negative index, or a number that overflows.
-std::string diagnose_line(std::string_view bytes, std::size_t position, std::size_t vertices) {
+// `removed_lines`: blank lines dropped before the text, added to the line numbers.
+std::string diagnose_line(std::string_view bytes, std::size_t position, std::size_t vertices,
+                          std::size_t removed_lines) {
   position = std::min(position, bytes.size());
   std::size_t start = bytes.rfind('\n', position == 0 ? 0 : position - 1);
   if (position > 0 && bytes[position - 1] == '\n') start = position >= 2 ? bytes.rfind('\n', position - 2) : std::string_view::npos;
@@ -302,7 +304,7 @@ std::string diagnose_line(std::string_view bytes, std::size_t position, std::siz
   std::size_t end = bytes.find('\n', start);
   if (end == std::string_view::npos) end = bytes.size();
   const std::string text(bytes.substr(start, end - start));
-  const std::string line = "line " + std::to_string(line_of(bytes, start));
+  const std::string line = "line " + std::to_string(removed_lines + line_of(bytes, start));
   std::istringstream words(text.substr(0, text.find('#')));
   std::vector<std::string> tokens;
   for (std::string word; words >> word && tokens.size() < 64;) tokens.push_back(word);
@@ -336,7 +338,20 @@ std::string diagnose_line(std::string_view bytes, std::size_t position, std::siz
 template <class PointType>
 std::string run_reader(std::string_view bytes, MeshFormat format, PointList<PointType>& points,
                        PolygonList& polygons) {
-  std::istringstream stream{std::string(bytes), std::ios::in | std::ios::binary};
+  std::string text(bytes);
+  std::size_t removed_lines = 0;
+  if (format == MeshFormat::off) {
+    // CGAL's OFF scanner wants the keyword at the start and apart from the counts ("OFF8 6 12").
+    const std::size_t blank = std::min(text.size(), text.find_first_not_of(" \t\r\n"));
+    removed_lines = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(blank), '\n'));
+    text.erase(0, blank);
+    const std::size_t keyword = text.find("OFF");
+    if (keyword != std::string::npos && keyword < text.find('\n') && keyword + 3 < text.size() &&
+        std::isdigit(static_cast<unsigned char>(text[keyword + 3]))) {
+      text.insert(keyword + 3, "\n");
+    }
+  }
+  std::istringstream stream{text, std::ios::in | std::ios::binary};
   bool ok = false;
   if constexpr (std::is_same_v<PointType, StlPoint>) {
     if (is_binary_stl(bytes)) {
@@ -356,14 +371,6 @@ std::string run_reader(std::string_view bytes, MeshFormat format, PointList<Poin
       ok = CGAL::IO::internal::parse_ASCII_STL(stream, points, polygons);
     }
   } else if (format == MeshFormat::off) {
-    // CGAL's OFF scanner wants the keyword at the start and apart from the counts ("OFF8 6 12").
-    std::string text(bytes.substr(std::min(bytes.size(), bytes.find_first_not_of(" \t\r\n"))));
-    const std::size_t keyword = text.find("OFF");
-    if (keyword != std::string::npos && keyword < text.find('\n') && keyword + 3 < text.size() &&
-        std::isdigit(static_cast<unsigned char>(text[keyword + 3]))) {
-      text.insert(keyword + 3, "\n");
-    }
-    stream.str(text);
     ok = CGAL::IO::read_OFF(stream, points, polygons);
   } else if (format == MeshFormat::obj) {
     ok = CGAL::IO::read_OBJ(stream, points, polygons);
@@ -377,23 +384,16 @@ std::string run_reader(std::string_view bytes, MeshFormat format, PointList<Poin
   stream.clear();
   const auto position = stream.tellg();
   const std::string where =
-      position >= 0 ? " (stopped near line " + std::to_string(line_of(bytes, static_cast<std::size_t>(position))) + ")"
+      position >= 0 ? " (stopped near line " +
+                          std::to_string(removed_lines + line_of(text, static_cast<std::size_t>(position))) + ")"
                     : "";
   if (format == MeshFormat::obj && at_end) return "";  // read to the end: an index check failed
   if (position >= 0) {
-    const std::string diagnosis = diagnose_line(bytes, static_cast<std::size_t>(position), points.size());
+    const std::string diagnosis =
+        diagnose_line(text, static_cast<std::size_t>(position), points.size(), removed_lines);
     if (!diagnosis.empty()) return diagnosis;
   }
   return "unreadable or damaged " + format_name(format) + " file: CGAL's reader failed" + where;
-}
-
-template <class PointType>
-Point to_point(const PointType& p) {
-  if constexpr (std::is_same_v<PointType, StlPoint>) {
-    return Point(p[0], p[1], p[2]);
-  } else {
-    return p;
-  }
 }
 
 template <class PointType>

@@ -129,8 +129,8 @@ void add_grasp(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1e300))
       ->capture_default_str();
   command->add_option("--torque-scale", arguments->torque_scale,
-                      "divide torques by this length (default: 1 for objects; for meshes the largest distance "
-                      "from the centre of mass to a vertex)")
+                      "divide torques by this length, in the units after --unit-scale (default: 1 for objects; "
+                      "for meshes the largest distance from the centre of mass to a vertex)")
       ->check(CLI::PositiveNumber);
   command->add_option("--unit-scale", arguments->unit_scale,
                       "multiply the mesh's coordinates by this (e.g. 0.001 for a file in millimetres)")
