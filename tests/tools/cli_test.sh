@@ -119,6 +119,7 @@ expect_bad mesh-zero-volume "zero volume" -- grasp --mesh "$meshes/zero_volume.o
 expect_bad mesh-truncated "neither ASCII STL" -- grasp --mesh "$meshes/truncated.stl"
 expect_bad mesh-ply-list "list count type 'uint' is not supported" -- grasp --mesh "$meshes/wide_list_count.ply"
 expect_bad mesh-ply-element "claims 99999999999 items" -- grasp --mesh "$meshes/huge_element.ply"
+expect_bad mesh-ply-format "unreadable or damaged PLY file" -- grasp --mesh "$meshes/unknown_format.ply"
 expect_bad mesh-missing "cannot open file" -- grasp --mesh "$work/none.stl"
 expect_bad mesh-extension "unknown mesh format" -- grasp --mesh "$meshes/README.md"
 expect_bad mesh-and-object "excludes" -- grasp --mesh "$meshes/box.obj" --object bar

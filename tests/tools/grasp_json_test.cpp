@@ -65,6 +65,12 @@ TEST(ParseGraspJson, RejectsBadParameters) {
   expect_invalid(grasp_with(R"("torque_scale":0)"), "torque_scale: must be finite and > 0");
 }
 
+TEST(GraspJson, TakesAMeshGraspsScaleAsTextAndNothingElse) {
+  const GraspFile file = parse_grasp_json(grasp_with(R"("scale":"file units x 0.001")"));
+  EXPECT_EQ(file.outcome.status, Status::ok) << file.outcome.message;
+  expect_invalid(grasp_with(R"("scale":0.001)"), R"(scale: expected a string such as "as in the file")");
+}
+
 TEST(GraspJson, RoundTripsExactly) {
   const Grasp grasp = sample_grasp(Object::cylinder, 3, 9, 0.37, 99);
   const GraspFile file = parse_grasp_json(write_grasp_json(grasp));

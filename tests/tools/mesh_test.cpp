@@ -73,6 +73,8 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"nan_vertex.stl", "vertex 3 has a coordinate that is NaN or Inf (0 0 nan)"},
         Broken{"truncated.stl", "neither ASCII STL (no 'solid') nor binary STL (1000 triangles need 50084 bytes"},
         Broken{"wide_list_count.ply", "list count type 'uint' is not supported"},
+        Broken{"property_before_element.ply", "PLY header line 3: a property before any element"},
+        Broken{"unknown_format.ply", "unreadable or damaged PLY file: CGAL's reader failed"},
         Broken{"huge_element.ply", "element 'vertex' claims 99999999999 items, more than the file's 116 bytes"}),
     [](const auto& test) { return test_name(test.param.file); });
 
@@ -86,6 +88,32 @@ TEST(ReadMesh, RefusesBlankBytesInEveryFormat) {
     EXPECT_EQ(read_mesh("", format).outcome.message, "empty: the file holds no data") << to_string(format);
     EXPECT_EQ(read_mesh(" \n\t\n", format).outcome.message, "empty: the file holds no data") << to_string(format);
   }
+}
+
+TEST(ReadMesh, ChecksOffHeaderCountsBeforeCgalReadsThem) {
+  const std::string faces = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_TRUE(read_mesh("OFF\n4 4 6\n" + faces, MeshFormat::off).outcome.is_ok());
+  EXPECT_NE(read_mesh("OFF\n4 4 2000000000\n" + faces, MeshFormat::off).outcome.message.find("asks for 2000000000 edges"),
+            std::string::npos);
+  EXPECT_EQ(read_mesh("OFF\n-4 4 0\n" + faces, MeshFormat::off).outcome.message, "OFF header: a negative count of vertices");
+  EXPECT_EQ(read_mesh("nOFF\n3 4 4 0\n" + faces, MeshFormat::off).outcome.message,
+            "n-dimensional OFF (nOFF) is not supported");
+  // CGAL casts entries to size_t and unsigned char: what would not fit is refused first.
+  const std::string tetrahedron = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n";
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + tetrahedron + "3 1 2 1e30\n", MeshFormat::off).outcome.message,
+            "line 10: face refers to vertex 1e+30, but the file has 4 vertices");
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + tetrahedron + "3 1 2 2.5\n", MeshFormat::off).outcome.message,
+            "line 10: a face index is not an integer");
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + tetrahedron + "3 1 2 3 255 0 0\n", MeshFormat::off).outcome.message, "");
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + tetrahedron + "3 1 2 3 256 0 0\n", MeshFormat::off).outcome.message,
+            "line 10: a face colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + tetrahedron + "3 1 2 3 0.5 1.5 0\n", MeshFormat::off).outcome.message,
+            "line 10: a face colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+  // Homogeneous 4OFF: each vertex carries w, here 2, so the tetrahedron is half the size.
+  const MeshFile homogeneous = read_mesh(
+      "4OFF\n4 4 0\n0 0 0 2\n1 0 0 2\n0 1 0 2\n0 0 1 2\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n", MeshFormat::off);
+  ASSERT_TRUE(homogeneous.outcome.is_ok()) << homogeneous.outcome.message;
+  EXPECT_DOUBLE_EQ(homogeneous.mesh.volume, 1.0 / 48.0);
 }
 
 TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {

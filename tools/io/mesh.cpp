@@ -7,8 +7,10 @@
 #include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -144,6 +146,18 @@ std::string format_name(MeshFormat format) {
   return "mesh";
 }
 
+// An index as text: exact for integers below 2^53, else in exponent form.
+std::string index_text(double value) {
+  if (std::abs(value) < 0x1p53) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f", value);
+    return text;
+  }
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 std::string number(double value) {
   std::ostringstream out;
   out.precision(7);
@@ -162,30 +176,145 @@ bool is_blank(std::string_view bytes) {
 
 // ---- what each format's header promises, checked before CGAL reads it ---------------------------
 
-// Binary OFF is refused: its counts and records need a second, binary scanner of their own.
-Outcome check_off(std::string_view bytes) {
-  std::size_t i = 0;
-  while (i < bytes.size()) {
-    if (std::isspace(static_cast<unsigned char>(bytes[i]))) {
-      ++i;
-    } else if (bytes[i] == '#') {
-      while (i < bytes.size() && bytes[i] != '\n') ++i;
-    } else {
-      break;
+// OFF's records, line by line as CGAL's scanner reads them. CGAL reads every entry as a double and
+// casts indices to size_t and colours to unsigned char, which is undefined for negative or huge
+// values, so each face index must be an integer in [0, vertices) and each colour an integer in
+// [0, 255] or a fraction in [0, 1].
+Outcome check_off_records(std::string_view bytes, std::size_t position, const std::string& keyword,
+                          std::int64_t vertices, std::int64_t faces, const MeshLimits& limits) {
+  const bool homogeneous = keyword.find('4') != std::string::npos;
+  const bool normals = keyword.find('N') != std::string::npos;
+  const bool texture = keyword.find("ST") != std::string::npos;
+  const bool vertex_colours = keyword.find('C') != std::string::npos;
+  std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(position), '\n'));
+  std::size_t end = bytes.find('\n', position);
+  position = end == std::string_view::npos ? bytes.size() : end + 1;  // past the counts' line
+  std::int64_t record = 0;
+  std::vector<double> values;
+  const auto where = [&]() { return "line " + std::to_string(line) + ": "; };
+  const auto colours_ok = [](const double* first, std::size_t n) {
+    if (n != 0 && n != 3 && n != 4) return false;
+    bool integers = true;
+    for (std::size_t c = 0; c < std::min<std::size_t>(n, 3); ++c) integers = integers && std::floor(first[c]) == first[c];
+    for (std::size_t c = 0; c < std::min<std::size_t>(n, 3); ++c) {
+      if (!(first[c] >= 0.0 && first[c] <= (integers ? 255.0 : 1.0))) return false;
     }
+    return true;
+  };
+  while (position < bytes.size() && record < vertices + faces) {
+    ++line;
+    end = bytes.find('\n', position);
+    if (end == std::string_view::npos) end = bytes.size();
+    std::string_view text = bytes.substr(position, end - position);
+    position = end + 1;
+    text = text.substr(0, text.find('#'));
+    values.clear();
+    std::size_t k = 0;
+    while (k < text.size()) {
+      while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+      if (k >= text.size()) break;
+      std::size_t stop = k;
+      while (stop < text.size() && !std::isspace(static_cast<unsigned char>(text[stop]))) ++stop;
+      const std::string token(text.substr(k, stop - k));
+      char* parsed = nullptr;
+      const double value = std::strtod(token.c_str(), &parsed);
+      if (parsed != token.c_str() + token.size() || token.find_first_of("nNiIxX") != std::string::npos) {
+        return Outcome::invalid(where() + "'" + token.substr(0, 40) + "' is not a number");
+      }
+      if (!std::isfinite(value)) return Outcome::invalid(where() + "the number '" + token + "' overflows a double (Inf)");
+      values.push_back(value);
+      k = stop;
+    }
+    if (values.empty()) continue;  // blank or comment-only lines hold no record
+    if (record < vertices) {
+      const std::size_t coordinates = homogeneous ? 4 : 3;
+      const std::size_t colours = coordinates + (normals ? 3 : 0) + (texture ? 2 : 0);
+      if (values.size() < coordinates) return Outcome::invalid(where() + "a vertex needs " + std::to_string(coordinates) + " coordinates");
+      if (vertex_colours && values.size() > colours && !colours_ok(values.data() + colours, values.size() - colours)) {
+        return Outcome::invalid(where() + "a vertex colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+      }
+    } else {
+      const double corners = values[0];
+      if (!(corners >= 0.0) || std::floor(corners) != corners || corners > static_cast<double>(limits.max_face_vertices)) {
+        return Outcome::invalid(where() + "a face's corner count must be an integer in 0.." +
+                                std::to_string(limits.max_face_vertices));
+      }
+      const auto n = static_cast<std::size_t>(corners);
+      if (values.size() < n + 1) return Outcome::invalid(where() + "the face lists fewer than its " + std::to_string(n) + " corners");
+      for (std::size_t c = 1; c <= n; ++c) {
+        const double index = values[c];
+        if (std::floor(index) != index) return Outcome::invalid(where() + "a face index is not an integer");
+        if (index < 0.0) return Outcome::invalid(where() + "face with a negative vertex index " + index_text(index));
+        if (index >= static_cast<double>(vertices)) {
+          return Outcome::invalid(where() + "face refers to vertex " + index_text(index) + ", but the file has " +
+                                  std::to_string(vertices) + " vertices");
+        }
+      }
+      if (!colours_ok(values.data() + n + 1, values.size() - n - 1)) {
+        return Outcome::invalid(where() + "a face colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+      }
+    }
+    ++record;
   }
+  return Outcome::success();
+}
+
+// OFF's header counts: CGAL's header reader turns nv + nf into an int estimate of half-edges and
+// doubles the edge count in int, so counts beyond the limits are refused before it reads them.
+// Binary OFF is refused (its records need a binary scanner of their own), and so is n-dimensional OFF.
+Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
+  std::size_t i = 0;
+  const auto skip_blanks_and_comments = [&]() {
+    while (i < bytes.size()) {
+      if (std::isspace(static_cast<unsigned char>(bytes[i]))) {
+        ++i;
+      } else if (bytes[i] == '#') {
+        while (i < bytes.size() && bytes[i] != '\n') ++i;
+      } else {
+        break;
+      }
+    }
+  };
+  skip_blanks_and_comments();
   const std::size_t start = i;
   while (i < bytes.size() && std::isalnum(static_cast<unsigned char>(bytes[i]))) ++i;
-  const std::string keyword(bytes.substr(start, i - start));
-  if (keyword.find("OFF") == std::string::npos) {
-    return Outcome::invalid("not an OFF file: it does not start with the OFF keyword");
-  }
+  // The keyword ([ST][C][N][4][n]OFF) may run into the first count, as in "OFF8 6 12".
+  const std::size_t off = bytes.substr(start, i - start).find("OFF");
+  if (off == std::string_view::npos) return Outcome::invalid("not an OFF file: it does not start with the OFF keyword");
+  const std::string keyword(bytes.substr(start, off + 3));
+  i = start + off + 3;
+  if (keyword.find('n') != std::string::npos) return Outcome::invalid("n-dimensional OFF (nOFF) is not supported");
   std::size_t end_of_line = bytes.find('\n', i);
   if (end_of_line == std::string_view::npos) end_of_line = bytes.size();
   std::string rest(bytes.substr(i, end_of_line - i));
   std::transform(rest.begin(), rest.end(), rest.begin(), [](unsigned char c) { return std::tolower(c); });
   if (rest.find("binary") != std::string::npos) return Outcome::invalid("binary OFF is not supported (use ASCII OFF)");
-  return Outcome::success();
+  const auto bound = [&](std::int64_t limit) {
+    return std::min<std::int64_t>(limit, static_cast<std::int64_t>(bytes.size() / 2 + 3));
+  };
+  const std::int64_t bounds[3] = {bound(limits.max_vertices), bound(limits.max_faces),
+                                  static_cast<std::int64_t>(bytes.size())};
+  static const char* const kNames[3] = {"vertices", "faces", "edges"};
+  std::int64_t counts[3] = {-1, -1, -1};
+  for (int count = 0; count < 3; ++count) {
+    skip_blanks_and_comments();
+    const std::size_t first = i;
+    if (i < bytes.size() && (bytes[i] == '-' || bytes[i] == '+')) ++i;
+    while (i < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[i]))) ++i;
+    const std::string token(bytes.substr(first, i - first));
+    if (token.empty() || token.find_first_of("0123456789") == std::string::npos) break;  // CGAL says what is wrong
+    if (token[0] == '-') return Outcome::invalid("OFF header: a negative count of " + std::string(kNames[count]));
+    const std::string digits = token.substr(token[0] == '+' ? 1 : 0);
+    const std::int64_t value = digits.size() > 18 ? std::numeric_limits<std::int64_t>::max() : std::stoll(digits);
+    if (value > bounds[count]) {
+      return Outcome::invalid("the file asks for " + digits + " " + kNames[count] + ", more than the limit of " +
+                              std::to_string(bounds[count]) + " for a file of " + std::to_string(bytes.size()) +
+                              " bytes");
+    }
+    counts[count] = value;
+  }
+  if (counts[1] < 0) return Outcome::success();  // no complete header: CGAL's reader says what is wrong
+  return check_off_records(bytes, i, keyword, counts[0], counts[1], limits);
 }
 
 // OBJ numbers vertices from 1 and counts back from -1; CGAL's reader takes 0 as "the next vertex".
@@ -254,6 +383,9 @@ Outcome check_ply(std::string_view bytes) {
                                 " bytes can hold");
       }
     } else if (word == "property") {
+      if (element.empty()) {
+        return Outcome::invalid("PLY header line " + std::to_string(number) + ": a property before any element");
+      }
       std::string kind;
       words >> kind;
       if (kind == "list") {
@@ -407,6 +539,11 @@ Outcome read_soup(std::string_view bytes, MeshFormat format, const MeshLimits& l
   PointList<PointType> points;
   PolygonList polygons;
   std::string problem;
+  // CGAL's PLY reader writes its complaints to std::cerr; the reader's one line says what is wrong.
+  struct Silence {
+    std::streambuf* saved = std::cerr.rdbuf(nullptr);
+    ~Silence() { std::cerr.rdbuf(saved); }
+  } silence;
   try {
     problem = run_reader(bytes, format, points, polygons);
   } catch (const TooMany& e) {
@@ -753,7 +890,7 @@ MeshFile read_mesh(std::string_view bytes, MeshFormat format, const MeshLimits& 
   }
   try {
     Outcome header = Outcome::success();
-    if (format == MeshFormat::off) header = check_off(bytes);
+    if (format == MeshFormat::off) header = check_off(bytes, limits);
     if (format == MeshFormat::obj) header = check_obj(bytes);
     if (format == MeshFormat::ply) header = check_ply(bytes);
     if (!header.is_ok()) {
