@@ -96,6 +96,11 @@ TEST(ReadMesh, ChecksOffHeaderCountsBeforeCgalReadsThem) {
   EXPECT_NE(read_mesh("OFF\n4 4 2000000000\n" + faces, MeshFormat::off).outcome.message.find("asks for 2000000000 edges"),
             std::string::npos);
   EXPECT_EQ(read_mesh("OFF\n-4 4 0\n" + faces, MeshFormat::off).outcome.message, "OFF header: a negative count of vertices");
+  EXPECT_EQ(read_mesh("OFF\n4 4\n0\n" + faces, MeshFormat::off).outcome.message,
+            "OFF header: expected the vertex, face and edge counts on one line");
+  EXPECT_EQ(read_mesh("COFF\x0e" "4 4 0\n" + faces, MeshFormat::off).outcome.message,
+            "OFF header: expected the vertex, face and edge counts on one line");
+  EXPECT_TRUE(read_mesh("OFF\n# counts next\n\n4 4 0 # and a comment\n" + faces, MeshFormat::off).outcome.is_ok());
   EXPECT_EQ(read_mesh("nOFF\n3 4 4 0\n" + faces, MeshFormat::off).outcome.message,
             "n-dimensional OFF (nOFF) is not supported");
   // CGAL casts entries to size_t and unsigned char: what would not fit is refused first.

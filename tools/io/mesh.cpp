@@ -296,13 +296,27 @@ Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
                                   static_cast<std::int64_t>(bytes.size())};
   static const char* const kNames[3] = {"vertices", "faces", "edges"};
   std::int64_t counts[3] = {-1, -1, -1};
+  // The three counts share one line (after the keyword, or on a later line), so that the records
+  // start on the next line for CGAL's scanner and for check_off_records alike.
+  const auto skip_spaces = [&]() {
+    while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t')) ++i;
+  };
+  const std::string expected = "OFF header: expected the vertex, face and edge counts on one line";
   for (int count = 0; count < 3; ++count) {
-    skip_blanks_and_comments();
+    if (count == 0) {
+      skip_spaces();
+      if (i >= bytes.size() || bytes[i] == '\n' || bytes[i] == '\r' || bytes[i] == '#') skip_blanks_and_comments();
+    } else {
+      skip_spaces();
+    }
     const std::size_t first = i;
     if (i < bytes.size() && (bytes[i] == '-' || bytes[i] == '+')) ++i;
     while (i < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[i]))) ++i;
     const std::string token(bytes.substr(first, i - first));
-    if (token.empty() || token.find_first_of("0123456789") == std::string::npos) break;  // CGAL says what is wrong
+    if (token.empty() || token.find_first_of("0123456789") == std::string::npos ||
+        (i < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[i])) && bytes[i] != '#')) {
+      return Outcome::invalid(expected);
+    }
     if (token[0] == '-') return Outcome::invalid("OFF header: a negative count of " + std::string(kNames[count]));
     const std::string digits = token.substr(token[0] == '+' ? 1 : 0);
     const std::int64_t value = digits.size() > 18 ? std::numeric_limits<std::int64_t>::max() : std::stoll(digits);
@@ -313,7 +327,8 @@ Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
     }
     counts[count] = value;
   }
-  if (counts[1] < 0) return Outcome::success();  // no complete header: CGAL's reader says what is wrong
+  skip_spaces();
+  if (i < bytes.size() && bytes[i] != '\n' && bytes[i] != '\r' && bytes[i] != '#') return Outcome::invalid(expected);
   return check_off_records(bytes, i, keyword, counts[0], counts[1], limits);
 }
 
