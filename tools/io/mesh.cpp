@@ -363,10 +363,10 @@ Outcome check_obj(std::string_view bytes) {
 // the counts must fit the file and list counts must be at most 16 bits wide.
 Outcome check_ply(std::string_view bytes) {
   if (bytes.substr(0, 3) != "ply") return Outcome::invalid("not a PLY file: it does not start with 'ply'");
-  const std::size_t header_end = bytes.find("end_header");
-  if (header_end == std::string_view::npos) return Outcome::invalid("PLY header has no end_header line");
-  std::istringstream header{std::string(bytes.substr(0, header_end))};
+  // The header ends, as for CGAL, at the first line whose first word is end_header.
+  std::istringstream header{std::string(bytes)};
   std::string line;
+  bool ended = false;
   std::size_t number = 0;
   static const char* const kNarrowCounts[] = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16"};
   // CGAL reads a vertex's x, y and z from scalar properties and leaves a point unset without them.
@@ -380,6 +380,10 @@ Outcome check_ply(std::string_view bytes) {
     std::istringstream words(line);
     std::string word;
     words >> word;
+    if (word == "end_header") {
+      ended = true;
+      break;
+    }
     if (word == "element") {
       if (!vertex_complete()) return Outcome::invalid("PLY header: the vertex element lacks scalar x, y and z");
       std::string name;
@@ -419,6 +423,7 @@ Outcome check_ply(std::string_view bytes) {
       }
     }
   }
+  if (!ended) return Outcome::invalid("PLY header has no end_header line");
   if (!vertex_complete()) return Outcome::invalid("PLY header: the vertex element lacks scalar x, y and z");
   return Outcome::success();
 }
