@@ -121,6 +121,14 @@ TEST(ReadMesh, ChecksOffHeaderCountsBeforeCgalReadsThem) {
   EXPECT_DOUBLE_EQ(homogeneous.mesh.volume, 1.0 / 48.0);
 }
 
+TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
+  std::string cube = bytes_of(corpus("cube_ascii.ply"));
+  EXPECT_TRUE(read_mesh(cube, MeshFormat::ply).outcome.is_ok());
+  cube.replace(cube.find("property float z"), 16, "property int z");
+  EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message,
+            "PLY header line 7: vertex coordinate z has type 'int' (float or double needed)");
+}
+
 TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {
   MeshFormat format{};
   ASSERT_TRUE(mesh_format_of("parts/featuretype.STL", format));

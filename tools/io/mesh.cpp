@@ -417,6 +417,13 @@ Outcome check_ply(std::string_view bytes) {
       } else {
         std::string name;
         words >> name;
+        // CGAL's point reader takes coordinates of type float or double only.
+        const bool vertex = element == "vertex" || element == "vertices";
+        if (vertex && (name == "x" || name == "y" || name == "z") && kind != "float" && kind != "float32" &&
+            kind != "double" && kind != "float64") {
+          return Outcome::invalid("PLY header line " + std::to_string(number) + ": vertex coordinate " + name +
+                                  " has type '" + kind + "' (float or double needed)");
+        }
         if (name == "x") coordinates |= 1;
         if (name == "y") coordinates |= 2;
         if (name == "z") coordinates |= 4;
