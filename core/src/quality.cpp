@@ -98,17 +98,11 @@ void settle(const Points& points, double s, const Options& options, const MinNor
   result.lower_bound = bracket.lower;
   result.upper_bound = bracket.upper;
   double quality = std::clamp(result.quality, bracket.lower, std::max(bracket.lower, bracket.upper));
-#if PQH_MUTANT_zero_keeps_bound  // mutant: the bound measured from the answer before it is snapped to 0
-  const double unsnapped = quality;
-#endif
   if (bracket.lower <= 0.0 && bracket.upper >= 0.0) quality = 0.0;  // the sign is not proved
   result.quality = quality;
   result.force_closure = quality > 0.0;
   // Rounded up: the exact difference of two doubles lies below the next double of the computed one.
   result.error_bound = std::nextafter(std::max(quality - bracket.lower, bracket.upper - quality), INFINITY);
-#if PQH_MUTANT_zero_keeps_bound
-  result.error_bound = std::nextafter(std::max(unsnapped - bracket.lower, bracket.upper - unsnapped), INFINITY);
-#endif
   const double tolerance = std::max(options.decision_band_factor * s, std::numeric_limits<double>::denorm_min());
   result.certified = bracket.lower <= bracket.upper && result.error_bound <= tolerance;
 }

@@ -76,6 +76,50 @@ TEST(Compare, ToleratesADecisionWithinTolerance) {
   EXPECT_TRUE(a.agree);
 }
 
+// The band on both sides: the origin inside by 1.01 or 0.99 times 1e-9 s (s = 1 for the shifted
+// cube), and the claim 0 (not force closure). Only the first owes the decision.
+TEST(Compare, DecisionBandOnBothSides) {
+  for (const double factor : {1.01, 0.99}) {
+    const double inside = factor * 1e-9;  // the face x = 0 moved to x = -inside: Q = inside
+    Points points = cube(0.5);
+    for (Eigen::Index j = 0; j < points.cols(); ++j) {
+      if (points(0, j) == 0.0) points(0, j) = -inside;
+    }
+    const ExactResult exact = exact_quality(points);
+    ASSERT_EQ(exact.sign, 1);
+    ASSERT_NEAR(exact.quality, inside, 1e-20);
+    Result zero = claim(0.0, kLowerFacet);
+    zero.error_bound = 1.0;  // the bound is not what this test is about
+    const Agreement a = compare(points, zero, exact);
+    EXPECT_EQ(has(a, Failure::decision_mismatch), factor > 1.0) << factor;
+    EXPECT_EQ(has(a, Failure::quality_mismatch), factor > 1.0) << factor;
+  }
+}
+
+// The proved bracket must hold the exact Q, decided exactly: an end one double past Q is a finding.
+TEST(Compare, BracketMustHoldTheExactQuality) {
+  const Points points = cube();
+  const ExactResult exact = exact_quality(points);  // Q = 0.5
+  Result r = claim(0.5, kUpperFacet);
+  r.lower_bound = 0.5;
+  r.upper_bound = 0.5;
+  EXPECT_FALSE(has(compare(points, r, exact), Failure::bracket_excludes_exact));
+  r.lower_bound = std::nextafter(0.5, 1.0);
+  EXPECT_TRUE(has(compare(points, r, exact), Failure::bracket_excludes_exact));
+  r.lower_bound = 0.5;
+  r.upper_bound = std::nextafter(0.5, 0.0);
+  EXPECT_TRUE(has(compare(points, r, exact), Failure::bracket_excludes_exact));
+  // Outside (Q = -1 for the cube shifted by 1.5): the signs of the ends count too.
+  const Points shifted = cube(1.5);
+  const ExactResult outside = exact_quality(shifted);
+  Result o = claim(-1.0);
+  o.lower_bound = -1.0;
+  o.upper_bound = -1.0;
+  EXPECT_FALSE(has(compare(shifted, o, outside), Failure::bracket_excludes_exact));
+  o.upper_bound = -std::nextafter(1.0, 2.0);
+  EXPECT_TRUE(has(compare(shifted, o, outside), Failure::bracket_excludes_exact));
+}
+
 TEST(Compare, StatusMismatch) {
   const Points points = cube();
   Result r = claim(0.0);
