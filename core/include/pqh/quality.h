@@ -50,12 +50,12 @@ struct Options {
   /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
   /// horizon ridge gets a QR normal tilted by up to ~u * s / height; unless its plane is refined
   /// (refine_thickness_factor), it is not built: the facet beyond that ridge is absorbed into the
-  /// visible set instead, which moves the hull inward by at most the height (measured in
-  /// error_bound). 1e-7 ~ sqrt(u) balances the two errors, tilt (~u * s^2 / h) and absorption
+  /// visible set instead, which moves the hull inward by at most the height (the certificate's
+  /// upper end counts every point). 1e-7 ~ sqrt(u) balances the two errors, tilt (~u * s^2 / h) and absorption
   /// (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
   double degenerate_height_factor{1e-7};
-  /// DESIGN.md's band: a decision is owed when |Q| > decision_band_factor * s. Outside, the
-  /// nearest facet's separating hyperplane may narrow Wolfe's bracket only there (quality.cpp).
+  /// DESIGN.md's band: a decision is owed when |Q| > decision_band_factor * s, and a result is
+  /// certified when its proved bracket puts it within that of the exact Q (quality.cpp, settle).
   double decision_band_factor{1e-9};
   /// A facet whose QR normal would make it thicker than refine_thickness_factor * s (a thin
   /// simplex: the thickness grows with its aspect, longest edge over thinnest height) gets its
@@ -155,8 +155,8 @@ struct Result {
   /// flat endings prove their bracket from the witness and nearest_normal instead).
   Surface surface;
   /// Outside points the engine set aside because adding them would pinch the hull (see
-  /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points, and
-  /// error_bound covers what the skipped ones could change.
+  /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points; the
+  /// certificate counts every point, so the bracket covers what the skipped ones could change.
   std::vector<std::int32_t> skipped_points;
 };
 

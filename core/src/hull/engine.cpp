@@ -158,14 +158,12 @@ EngineOutput Engine<D>::run() {
   stats_.terminated_early = outside_facets_ > 0;
   output.ending = arena_[nearest].offset > 0.0 ? EngineOutput::Ending::inside : EngineOutput::Ending::outside;
   output.nearest = export_facet(nearest);
-  output.nearest_error = unscale(nearest_error(nearest));
   if (output.ending == EngineOutput::Ending::inside) {
     const double nearest_reach = reach(nearest);
     const double nearest_shortfall = shortfall(nearest);
-    output.nearest_reach = unscale(nearest_reach);
-    output.nearest_shortfall = unscale(nearest_shortfall);
-    // quality()'s bracket for this facet: when it leaves the sign open and the facet lies beyond
-    // the band, its plane cannot certify the answer 0, and a plane fitted nearer may.
+    // The engine's own estimate of this facet's bracket: when it leaves the sign open and the
+    // facet lies beyond the band, its plane cannot certify the answer 0, and a plane fitted
+    // nearer may.
     const double bracket = std::max(nearest_reach + eps_ + nearest_error(nearest), nearest_shortfall);
     const double band = input_.options.decision_band_factor * input_.tolerances.scale;
     const bool open = arena_[nearest].offset <= bracket && arena_[nearest].offset > band;
@@ -183,21 +181,11 @@ EngineOutput Engine<D>::run() {
                                    : -std::numeric_limits<double>::infinity();
   if (nearest_floor > eps_ && lowest_offset(nearest, nearest_floor) > eps_) {
     const double nearest_reach = reach(nearest);
-    if (refit_nearest(nearest, nearest_reach, output, false, true)) {
-      output.ending = EngineOutput::Ending::inside;
-      output.nearest_reach = unscale(nearest_reach);
-      output.nearest_shortfall = output.refit_bound;
-    }
+    if (refit_nearest(nearest, nearest_reach, output, false, true)) output.ending = EngineOutput::Ending::inside;
   }
   if (output.ending == EngineOutput::Ending::outside) {
-    const double nearest_reach = reach(nearest);
-    output.outside_reach = unscale(std::max(0.0, arena_[nearest].offset + nearest_reach));
-    // Twice eps: the heights' rounding, and the unit normal's length within rounding of 1.
-    output.separation = unscale(-(arena_[nearest].offset + nearest_reach) - 2.0 * eps_);
     // A refitted plane that supports the points more tightly bounds Q from above more tightly.
-    if (refit_nearest(nearest, nearest_reach, output)) {
-      output.outside_reach = std::max(0.0, output.nearest.offset + unscale(eps_));
-    }
+    refit_nearest(nearest, reach(nearest), output);
   }
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;

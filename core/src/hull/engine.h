@@ -48,25 +48,6 @@ struct EngineOutput {
   /// 0 when affine_rank() or a height within eps ended it.
   double flat_width{0.0};
   Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
-  double nearest_error{0.0};  ///< bound on the rounding in nearest.offset (tilt of its normal)
-  /// inside: the largest height of any input point above nearest's hyperplane (0 if none is
-  /// above), so the hyperplane moved out by it supports every point: exact Q <= offset + reach.
-  double nearest_reach{0.0};
-  /// inside: how far the exact Q may lie below nearest's offset, the rounding of every facet's
-  /// offset counted (Engine::shortfall; at least nearest_error).
-  double nearest_shortfall{0.0};
-  /// outside: nearest's offset plus the reach of all points beyond it (0 if negative), so that
-  /// the exact Q is at most this. The hull's sign alone does not exclude force closure: it may
-  /// lack set-aside points (Engine::skip_apex), and its thick facets may sit up to their thickness
-  /// inside the true hull.
-  double outside_reach{0.0};
-  /// outside: a certified lower bound on the distance from the origin to conv(P) from nearest's
-  /// hyperplane as computed: every input point lies within its reach of it, so the origin is at
-  /// least -(offset + reach) away, less the heights' rounding (<= 0 when it does not separate).
-  double separation{0.0};
-  /// inside, when refit_nearest() replaced `nearest` by a merged facet (more than d vertices,
-  /// the refitted hyperplane): the bound on |nearest.offset - exact Q|; 0 otherwise.
-  double refit_bound{0.0};
   std::vector<std::int32_t> skipped;  ///< the skipped apexes
   double definition4_distance{0.0};
   Stats stats;

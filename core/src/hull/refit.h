@@ -14,17 +14,11 @@
 // - the candidate normals n': the cloud's least-spread direction (least_spread_plane: the last
 //   right singular vector of its centred matrix) and the hyperplane through every d of its points
 //   (while affordable);
-// - above: every z in conv(P) has n'.z <= U = max_j n'.p_j, so the ball of radius Q, inside
-//   conv(P), gives Q <= U (plus the rounding of those dot products, eps);
-// - below: the partial hull's boundary holds no point nearer the origin than
-//   min_F dist(0, F), and for the refitted facet dist(0, F) >= min over its vertices of n'.v
-//   (|z| >= n'.z, and a linear function is least at a vertex) where n' also separates it from
-//   the segment from the interior point to the origin; the other facets keep their
-//   distance_floor (engine.cpp).
+// - every z in conv(P) has n'.z <= U = max_j n'.p_j, so the ball of radius Q, inside conv(P),
+//   gives Q <= U: the merged facet's normal is the direction certify() bounds Q from above with.
 // An outside ending whose facets' floors all lie above eps (`crossed`: a sliver's negative offset
 // was rounding) is refitted the same way, as an inside one.
-// The best n' is kept when it supports the points more tightly than the facet's own plane can;
-// both brackets are honest, and the refit's lower end is never below the facet's.
+// The best n' is kept when it supports the points more tightly than the facet's own plane can.
 // An inside facet that supports the points is refitted too when its bracket leaves the sign open
 // and it lies beyond the band (`open`): the answer is then 0, and its plane cannot certify that.
 // Eleven points of a unit cube with a cluster at s = 2.7e154 ended on a needle facet 1.34e-9 s
@@ -103,16 +97,13 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
     }
   }
 
-  // The best upper bound U over the candidates (a scan stops once it passes the best so far), and
-  // the best lower bound on the facet's distance over all of them.
+  // The best upper bound U over the candidates (a scan stops once it passes the best so far).
   double upper = std::numeric_limits<double>::infinity();
   Column best = Column::Zero();
-  double vertex_low = -std::numeric_limits<double>::infinity();
   for (Column normal : candidates) {
     const double length = normal.norm();
     if (!(length > 0.0) || !normal.allFinite()) continue;
     normal /= length;
-    vertex_low = std::max(vertex_low, separated_low(nearest, normal.data()));
     double highest = -std::numeric_limits<double>::infinity();
     for (std::int32_t index = 0; index < n_ && highest < upper; ++index) {
       ++stats_.distance_tests;
@@ -120,9 +111,6 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
     }
     if (highest < upper) upper = highest, best = normal;
   }
-  const double own = std::max(distance_floor(nearest), vertex_low);
-  const double lower = lowest_offset(nearest, own);
-  const double refit_bound = std::max(upper - lower, 0.0) + 2.0 * eps_;
   // Kept when n' supports the points more tightly than the facet's own plane moved out by its
   // reach (offset + reach, the old upper end): the lower end can only have risen.
   // An inside ending needs U > 0 (else n' itself says the origin is not inside, and the
@@ -141,7 +129,6 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
   merged.normal = Eigen::VectorXd(best);
   merged.offset = unscale(upper);
   output.nearest = std::move(merged);
-  output.refit_bound = unscale(refit_bound);
   return true;
 }
 
