@@ -171,10 +171,19 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
         flat_result(points, 0.0, result);
         return finish();
       }
-      result.quality = -decided.distance;
-      result.definition4_distance = std::numeric_limits<double>::quiet_NaN();
-      take_witness(decided, result);
-      return finish();
+      // The hull-free answer stands when the certificate proves it from the witness alone;
+      // otherwise (Wolfe's own bound and the proved bracket can differ by rounding at the margin)
+      // the hull decides, as pqh-heap.
+      Result hull_free = result;
+      hull_free.quality = -decided.distance;
+      hull_free.definition4_distance = std::numeric_limits<double>::quiet_NaN();
+      take_witness(decided, hull_free);
+      settle(points, s, options, &decided, hull_free);
+      if (hull_free.certified) {
+        result = std::move(hull_free);
+        result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return result;
+      }
     }
   }
 

@@ -123,5 +123,16 @@ TEST(WolfeRegression, DependentProbeReplacesACorralMember) {
   }
 }
 
+// 16 points of a 4-D cube with nudged coordinates (s = 1), the origin 4.6e-9 outside. Wolfe's own
+// bound excludes 0, but the bracket its witness proves alone still holds 0 by 1.1e-15: pqh-fast's
+// hull-free answer would be an uncertified 0, so the hull decides, and every algorithm is certified.
+TEST(WolfeRegression, HullFreeOutsideAtTheMarginFallsThroughToTheHull) {
+  const Points points = decoded("corpus/lemmas/regression-hull-free-outside-at-the-margin.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise: a decision owed";
+  expect_exact_and_certified(points, exact);
+  EXPECT_GT(quality(points, Algorithm::pqh_fast).stats.hyperplanes_created, 0) << "the hull decided";
+}
+
 }  // namespace
 }  // namespace pqh
