@@ -36,6 +36,16 @@ TEST(MarkdownSection, ShowsTheCommandTheTableAndTheMedianRatio) {
   EXPECT_TRUE(contains(section, "| n=10000 | all | 3 | qhull | 10 s [10 s, 10 s] | 100 | 1000 | (peer) | |")) << section;
 }
 
+// The fake runs carry no certificate; marking one certified moves its count, and the peer is not counted.
+TEST(MarkdownSection, CountsCertifiedAnswersPerAlgorithm) {
+  Experiment e = testing::fake_experiment();
+  EXPECT_EQ(certified_text(e), "pqh 0/3");
+  e.cases[1].runs[0].result.certified = true;
+  ASSERT_EQ(e.cases[1].runs[0].algorithm, Algorithm::pqh);
+  EXPECT_EQ(certified_text(e), "pqh 1/3");
+  EXPECT_TRUE(contains(markdown_section(e, info_for_tests()), "Certified (the proved bracket within 1e-9 s): pqh 1/3."));
+}
+
 TEST(MarkdownSection, ListsWrongAnswersLoudly) {
   Experiment e = testing::fake_experiment();
   e.failures.push_back("fig3 #1 seed=1001: pqh: quality 0.2 vs qhull 0.25");
@@ -88,7 +98,7 @@ TEST(SummaryMarkdown, HasTheRunSettingsTargetsAndVerdict) {
   EXPECT_TRUE(contains(text, "- command: `pqh bench --quick`")) << text;
   EXPECT_TRUE(contains(text, "- machine: 2 x Test CPU")) << text;
   EXPECT_TRUE(contains(text, "- qhull 2020.2.r")) << text;
-  EXPECT_TRUE(contains(text, "## Targets (issue 6)")) << text;
+  EXPECT_TRUE(contains(text, "## Targets")) << text;
   EXPECT_TRUE(contains(text, "every answer checked, none wrong")) << text;
   EXPECT_TRUE(contains(text, "![fig3](fig3.png)")) << text;
 }

@@ -106,6 +106,25 @@ std::vector<std::string> target_lines(const std::vector<Experiment>& experiments
   return lines;
 }
 
+std::string certified_text(const Experiment& e) {
+  std::string text;
+  for (const Algorithm algorithm : e.algorithms) {
+    if (algorithm == kPeer) continue;
+    int answers = 0;
+    int certified = 0;
+    for (const Case& c : e.cases) {
+      for (const Run& run : c.runs) {
+        if (run.algorithm != algorithm || !is_usable(run.result.status)) continue;
+        ++answers;
+        certified += run.result.certified ? 1 : 0;
+      }
+    }
+    text += (text.empty() ? "" : ", ") + std::string(to_string(algorithm)) + " " + std::to_string(certified) + "/" +
+            std::to_string(answers);
+  }
+  return text;
+}
+
 std::string markdown_section(const Experiment& e, const RunInfo& info) {
   std::ostringstream out;
   int peer_checked = 0;
@@ -119,7 +138,7 @@ std::string markdown_section(const Experiment& e, const RunInfo& info) {
       << " s; qhull succeeded on " << peer_checked << ", the exact oracle checked " << oracle_checked << "; "
       << (e.failures.empty() ? std::string("no failed check")
                              : std::to_string(e.failures.size()) + " FAILED CHECKS (wrong answers or failed runs)")
-      << ".\n\n";
+      << ". Certified (the proved bracket within 1e-9 s): " << certified_text(e) << ".\n\n";
   if (e.tabulate_cases && !e.summaries.empty()) {
     out << "| group | class | inputs | algorithm | time: median [min, max] | points added | hyperplanes "
            "| qhull/ours time: median (IQR) [min, max] | qhull/ours hyperplanes |\n"
@@ -187,7 +206,7 @@ std::string summary_markdown(const std::vector<Experiment>& experiments, const R
   out << "- verdict: " << (failures == 0 ? std::string("every answer checked, none wrong")
                                          : std::to_string(failures) + " FAILED CHECKS (wrong answers or failed runs)")
       << "\n\n";
-  out << "## Targets (issue 6)\n\n";
+  out << "## Targets\n\n";
   for (const std::string& line : target_lines(experiments)) out << "- " << line << '\n';
   out << '\n';
   for (const Experiment& e : experiments) {

@@ -49,6 +49,8 @@ nlohmann::json to_json(const Experiment& experiment);
 /// (median [min, max] of seconds; medians of the counters; ratio median with IQR and range),
 /// the throughput table, and the failed checks.
 std::string markdown_section(const Experiment& experiment, const RunInfo& info);
+/// Per algorithm, the answers whose proved bracket is within the band: "pqh 50/50, ...".
+std::string certified_text(const Experiment& experiment);
 
 /// summary.md: the run's settings, the targets as measured, and each experiment's section.
 std::string summary_markdown(const std::vector<Experiment>& experiments, const RunInfo& info);

@@ -127,6 +127,7 @@ int run(const BenchArguments& a) {
   for (const std::string& name : names) {
     experiments.push_back(bench::run_experiment(name, plan));
     print_json(brief(experiments.back()));
+    std::cerr << "pqh bench: " << name << ": certified " << bench::certified_text(experiments.back()) << '\n';
   }
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bench::write_outputs(experiments, info, a.out);

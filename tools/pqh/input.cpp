@@ -49,7 +49,7 @@ Input load_input(const std::string& path) {
 }
 
 void add_algorithm_option(CLI::App* command, std::string& name) {
-  command->add_option("--algorithm", name, "quickhull, pqh, pqh-heap, pqh-fast or qhull (default pqh)")
+  command->add_option("--algorithm", name, "quickhull, pqh, pqh-heap, pqh-fast or qhull (default pqh-fast)")
       ->check(CLI::IsMember({"quickhull", "pqh", "pqh-heap", "pqh-fast", "qhull"}));
 }
 
