@@ -32,9 +32,11 @@ pqh_add_tests_in(core LIBS pqh_core pqh_qhull_peer)
 # White-box: the hull engine's own headers (header-only geometry).
 target_include_directories(core_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(core_certify_orientation_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(core_facet_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The certificate's tests check its bounds in exact rationals.
 target_link_libraries(core_certify_test PRIVATE gmpxx gmp)
 target_link_libraries(core_certify_orientation_test PRIVATE gmpxx gmp)
+target_link_libraries(core_facet_plane_test PRIVATE gmpxx gmp)
 pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
 if(TARGET pqh_fuzz_support)
   pqh_add_tests_in(fuzz LIBS pqh_fuzz_support)

@@ -476,7 +476,7 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
 // though within the honest bound. A Lemma 2 facet with a point beyond it is refitted through its
 // coplanar cloud (hull/refit.h) and reported as a merged facet. On these files the thick facet's
 // plane is refined (hull/refined_plane.h) and a refined thin facet is built, so neither needs the
-// refit; the refit's merged facet is tested by RefitEndsOnAMergedFacet below.
+// refit.
 TEST(Regression, ThickNearestFacetIsRefitted) {
   for (const auto& [file, merged] : {std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin", false},
                                      std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", false}}) {
@@ -495,20 +495,6 @@ TEST(Regression, ThickNearestFacetIsRefitted) {
   }
 }
 
-// The refit's merged facet, on a file whose run ends on one: 6-D, 24 points, s = 1.2e103
-// (see HullRegression.PointBeyondAFacetAcrossTheHorizonIsKept); the nearest facet has 17 vertices.
-TEST(Regression, RefitEndsOnAMergedFacet) {
-  const Points points = decoded("corpus/quality_diff/regression-point-beyond-horizon-facet.bin");
-  const oracle::ExactResult exact = oracle::exact_quality(points);
-  ASSERT_EQ(exact.status, Status::ok);
-  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm);
-    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
-    EXPECT_GT(result.nearest_facet.size(), 6U) << to_string(algorithm) << ": the premise, a merged facet";
-  }
-  expect_exact_and_certified(points, exact);
-}
-
 // The refit on other inputs with a point 1e-8 to 1e-7 s beyond the facet a run could end on:
 // - 11 points in 3-D at s = 3e197, four of them equal; the origin 5.6e-8 s inside. A facet {8, 0, 6}
 //   can lose point 7 within its thickness; the true facet {6, 7, 8} is among the refit's candidates.
@@ -522,8 +508,7 @@ TEST(Regression, RefitEndsOnAMergedFacet) {
 // (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before the
 // run ends), the second absorbs the horizon facet its apex lies above where the cone would be concave
 // (absorb_for_convexity), and the other two refine their thin facets' planes (hull/refined_plane.h),
-// so the facet each run ends on supports the points. The refit's merged facet is tested by
-// RefitEndsOnAMergedFacet.
+// so the facet each run ends on supports the points.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
                            "corpus/lemmas/regression-refit-origin-on-the-hull.bin",

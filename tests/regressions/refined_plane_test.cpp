@@ -123,6 +123,36 @@ TEST(RefinedPlaneRegression, NoApexSetAsideOnCoplanarFacets) {
   expect_valid_hulls("corpus/quality_diff/regression-vertex-beyond-later-facet.bin");
 }
 
+// 4-D, 16 points: a lattice {-28, 4} x {-22, 10}^2 x {-28, 4} nudged by up to 2.4e-7 (6e-9 s), with
+// two pairs of near-duplicate vertices and a point on an edge; exact Q 0.088. A facet through both
+// pairs has an edge matrix too ill-conditioned for double-double refinement; with its QR plane
+// (thickness 2.5e-5, a fold of 0.022 at a sub-ridge) every algorithm set the lattice vertex 9 and
+// its duplicate aside and answered 0, uncertified. Such a plane is exact (exact_plane.cpp).
+TEST(RefinedPlaneRegression, TwoNearDuplicatePairsSetNoVertexAside) {
+  const Points points = decoded("corpus/quality_diff/regression-two-near-duplicate-pairs.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_GT(exact.quality, 1e-9 * points.cwiseAbs().maxCoeff()) << "the premise, Q beyond the 1e-9 s band";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_TRUE(result.skipped_points.empty()) << to_string(algorithm) << " set a point aside";
+  }
+  expect_exact_and_certified(points, exact);
+  expect_valid_hulls("corpus/quality_diff/regression-two-near-duplicate-pairs.bin");
+}
+
+// 6-D sets of 20 to 24 points with exact duplicates and near-duplicates (one, a cluster of 253
+// pairs within 1e-6 s at s = 3.2e10). Facets through two near-duplicate pairs kept tilted QR planes,
+// and quickhull's final hull had a point beyond a facet, in no outside set, by 1.2 to 3 times
+// check_hull()'s tolerance (6.79 against 2.24 in the cluster). With exact planes every hull is valid.
+TEST(RefinedPlaneRegression, DuplicatesInSixDimensionsHideNoPoint) {
+  expect_valid_hulls("corpus/quality_diff/regression-6d-cluster-thin-facet-hides-a-point.bin");
+  for (int k = 1; k <= 6; ++k) {
+    expect_valid_hulls("corpus/quality_diff/regression-6d-duplicates-thin-facet-hides-a-point-" + std::to_string(k) + ".bin");
+  }
+}
+
 // 4-D, 16 points: pqh's inscribed-ball bound must not fall by more than the answer's error bound
 // between two expansions, which a thin facet's offset that far off would make it do.
 // 4-D, a nudged cube with a duplicate: an apex 4.2e-12 above two facets, coned over one it lies

@@ -9,15 +9,13 @@ namespace pqh {
 namespace {
 
 // 4-D, 24 points: eleven of a unit cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across.
-// The exact Q is 7.3e-172, 0 within 1e-9 s. With the orientation rule off, the run ends inside on a
-// needle facet 1.34e-9 s from the origin that supports the points, with a bound of 2.8 s, and
-// answers 0; but that facet's plane puts Q <= 1.34e-9 s, beyond verify()'s tolerance. A nearest
-// facet whose bracket leaves the sign open, beyond the band, is refitted (hull/refit.h), and the
-// merged facet's plane supports the points within rounding of the origin. By default the set ends as
-// a flat set's: every point lies within 3.5e-14 s (1.25 eps) of a hyperplane, too thin to orient
-// (Options::orientation_factor). The refit is checked with that rule off; no other corpus file
-// reaches it.
-TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
+// The exact Q is 7.3e-172, 0 within 1e-9 s. With QR planes and the orientation rule off, the run
+// ended inside on a needle facet 1.34e-9 s from the origin, whose plane put Q <= 1.34e-9 s, beyond
+// verify()'s tolerance. By default the set ends as a flat set's: every point lies within 3.5e-14 s
+// (1.25 eps) of a hyperplane, too thin to orient (Options::orientation_factor). With that rule off,
+// the nearest facet's plane supports the points within rounding of the origin, and the answer 0 is
+// certified.
+TEST(ZeroClaimRegression, ZeroClaimOnANeedleFacetIsCertified) {
   const Points points = decoded("corpus/lemmas/regression-zero-claim-open-bracket.bin");
   const double s = points.cwiseAbs().maxCoeff();
   const oracle::ExactResult exact = oracle::exact_quality(points);
@@ -31,7 +29,6 @@ TEST(ZeroClaimRegression, OpenBracketRefitsTheNearestFacet) {
     const Result result = quality(points, algorithm, engine_only);
     ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
     EXPECT_EQ(result.quality, 0.0) << to_string(algorithm);
-    EXPECT_GT(result.nearest_facet.size(), 4u) << to_string(algorithm) << ": a merged facet";
     double highest = -INFINITY;
     for (Eigen::Index j = 0; j < points.cols(); ++j) highest = std::max(highest, result.nearest_normal.dot(points.col(j)));
     EXPECT_LT(highest, 1e-9 * s) << to_string(algorithm);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 
+#include "exact_plane.h"
 #include "geometry.h"
 
 namespace pqh::hull {
@@ -74,15 +75,12 @@ struct Dot2 {
 
 }  // namespace detail
 
-/// Refines plane (plane_through's result for `vertices`) in place when the simplex's longest edge
-/// exceeds `aspect` times its thinnest height and the refinement's certified tilt beats the QR's
-/// own. Sets plane.tilt (> 0) when it did; the normal, offset and orientation (interior on the
-/// negative side) are then the refined plane's.
+/// Refines plane (plane_through's result for `vertices`) in place when the refinement's certified
+/// tilt beats the QR's own. Returns whether it did; plane.tilt (> 0), the normal, offset and
+/// orientation (interior on the negative side) are then the refined plane's.
 template <int D>
-void refine_thin_plane(const std::array<const double*, D>& vertices, const double* interior, double aspect,
-                       Plane<D>& plane) {
+bool refine_thin_plane(const std::array<const double*, D>& vertices, const double* interior, Plane<D>& plane) {
   constexpr int kColumns = D - 1;
-  if (!(plane.qr_height > 0.0) || plane.max_edge <= aspect * plane.qr_height) return;
   using detail::kU;
   // The edges, exactly: e = eh + el.
   double eh[kColumns][D];
@@ -122,7 +120,7 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
     }
   }
   for (int k = 0; k < kColumns; ++k) {
-    if (rr[k][k] == 0.0) return;
+    if (rr[k][k] == 0.0) return false;
   }
   // sigma_min(E) >= 1 / |R^-1|_F - |E - Q R|_2. R^-1 by back substitution; its forward error is
   // relative (d - 1) u cond(R) at most (Higham, Accuracy and Stability, 8.3), so with cond(R) d u
@@ -143,11 +141,11 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   }
   const double edge_norm = std::sqrt(edge_norm2);
   const double cond = std::sqrt(inverse_norm2) * edge_norm;
-  if (!(cond * D * kU < 1e-2)) return;
+  if (!(cond * D * kU < 1e-2)) return false;
   const double inverse_norm = (1.0 + 2.0 * cond * D * kU) * std::sqrt(inverse_norm2);
   const double qr_error = 8.0 * D * D * kU * edge_norm;
   const double sigma_low = 1.0 / inverse_norm - qr_error;
-  if (!(sigma_low > 0.0)) return;
+  if (!(sigma_low > 0.0)) return false;
 
   // n = nh + nl, from the QR normal.
   double nh[D];
@@ -221,10 +219,10 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
     length2.add_product(2.0 * nh[r], nl[r]);
   }
   const double length = std::sqrt(length2.value());
-  if (!(length > 0.5)) return;
+  if (!(length > 0.5)) return false;
   const double tilt = 2.0 * residual_bound / sigma_low / length + 4.0 * kU;
   // The QR normal's own tilt, as Engine::thickness counts it (u per unit of aspect, at least).
-  if (!(tilt < kU * plane.max_edge / plane.qr_height)) return;
+  if (!(tilt < kU * plane.max_edge / plane.qr_height)) return false;
   Vector<D> normal{};
   for (int r = 0; r < D; ++r) normal[static_cast<std::size_t>(r)] = (nh[r] + nl[r]) / length;
   double offset = 0.0;
@@ -237,13 +235,38 @@ void refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   plane.normal = normal;
   plane.offset = offset;
   plane.tilt = tilt;
+  return true;
 }
 
-/// The hyperplane of a facet: plane_through(), refined when its aspect exceeds `aspect`.
+/// The exact plane (exact_plane.h) of a simplex so thin that double-double cannot refine its normal:
+/// the edge matrix's condition exceeds about 1/u, as for a facet through two pairs of near-duplicate
+/// points, whose QR normal can tilt far enough to make the cone's ridges fold by more than any
+/// thickness (a 4-D lattice with two such pairs set a vertex of the hull aside and answered 0
+/// against an exact 0.088: corpus/quality_diff/regression-two-near-duplicate-pairs.bin).
+template <int D>
+void exact_plane(const std::array<const double*, D>& vertices, const double* interior, Plane<D>& plane) {
+  Vector<D> normal{};
+  double tilt = 0.0;
+  if (!exact_unit_normal(vertices.data(), D, normal.data(), tilt)) return;  // exactly flat: QR stands
+  double offset = 0.0;
+  for (int i = 0; i < D; ++i) offset += dot<D>(normal.data(), vertices[i]);
+  offset /= D;
+  if (dot<D>(normal.data(), interior) > offset) {
+    for (double& value : normal) value = -value;
+    offset = -offset;
+  }
+  plane.normal = normal;
+  plane.offset = offset;
+  plane.tilt = tilt;
+}
+
+/// The hyperplane of a facet: plane_through(), refined when its longest edge exceeds `aspect`
+/// times its QR height, and exact when refinement cannot certify it.
 template <int D>
 Plane<D> facet_plane(const std::array<const double*, D>& vertices, const double* interior, double aspect) {
   Plane<D> plane = plane_through<D>(vertices, interior);
-  refine_thin_plane<D>(vertices, interior, aspect, plane);
+  const bool thin = !(plane.qr_height > 0.0) || plane.max_edge > aspect * plane.qr_height;
+  if (thin && !refine_thin_plane<D>(vertices, interior, plane)) exact_plane<D>(vertices, interior, plane);
   return plane;
 }
 
