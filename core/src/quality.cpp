@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "flat.h"
@@ -35,22 +34,15 @@ void take_witness(const MinNormResult& nearest, Result& result) {
   result.witness_normal = -nearest.separating;
 }
 
-// A flat set (affine rank < d, or too thin to orient a hull): the min-norm point is the answer,
+// A flat set (affine rank < d): the min-norm point is the answer,
 // and its witness with the flat's hyperplane (nearest_normal: every point lies near it, so both
 // of its half-spaces bound Q from above) is the certificate.
-void flat_result(const Points& points, double flat_width, Result& result) {
+void flat_result(const Points& points, Result& result) {
   const int rank = affine_rank(points);
   const MinNormResult nearest = min_norm_point(points);
   result.status = Status::not_full_dimensional;
   result.message = "the points span an affine flat of rank " + std::to_string(rank) + " < d = " +
                    std::to_string(points.rows());
-  if (flat_width > 0.0) {
-    char width[32];
-    std::snprintf(width, sizeof width, "%.3g", flat_width);
-    result.message = "the points lie within " + std::string(width) +
-                     " of a hyperplane, too thin to orient a hull (affine rank " + std::to_string(rank) +
-                     ", d = " + std::to_string(points.rows()) + ")";
-  }
   if (nearest.status != Status::ok) {
     result.status = nearest.status;
     result.message = "min-norm point of a flat set: " + nearest.message;
@@ -168,7 +160,7 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
 #endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
-        flat_result(points, 0.0, result);
+        flat_result(points, result);
         return finish();
       }
       // The hull-free answer stands when the certificate proves it from the witness alone;
@@ -193,7 +185,6 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   input.exponent = exponent;
   input.tolerances.scale = scale;
   input.tolerances.coplanar = options.rounding_factor * d * kUnitRoundoff * scale;
-  input.tolerances.degenerate_height = options.degenerate_height_factor * scale;
   input.tolerances.flat_check = options.flat_check_factor * n_or_d * kUnitRoundoff * scale;
   input.options = options;
   input.algorithm = algorithm == Algorithm::pqh_fast ? Algorithm::pqh_heap : algorithm;
@@ -209,7 +200,7 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
       result.message = run.message;
       return finish();
     case Ending::flat:
-      flat_result(points, run.flat_width, result);
+      flat_result(points, result);
       return finish();
     case Ending::inside:
       result.quality = run.nearest.offset;
