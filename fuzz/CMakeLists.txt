@@ -26,7 +26,8 @@ target_include_directories(pqh_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pqh_fuzz_support PUBLIC pqh_core pqh_oracle PRIVATE pqh_warnings)
 target_compile_options(pqh_fuzz_support PRIVATE ${PQH_FUZZ_NO_COVERAGE})
 if(PQH_LIBFUZZER)
-  # Fuzzing samples the exact oracle (differential.h, sampled_checks()); replay builds check all.
+  # Fuzzing samples the exact oracle (differential.h, sampled_checks()); replay builds check all
+  # unless PQH_FUZZ_EXACT_EVERY says otherwise.
   target_compile_definitions(pqh_fuzz_support PRIVATE PQH_FUZZ_SAMPLE_EXACT=1)
 endif()
 if(NOT PQH_LIBFUZZER)
@@ -77,6 +78,17 @@ pqh_add_fuzzer(parse LIBS pqh_io)
 pqh_add_fuzzer(quality_diff DEGENERACY_MUTATOR MAX_LEN 1154)
 pqh_add_fuzzer(lemmas DEGENERACY_MUTATOR MAX_LEN 1154)
 pqh_add_fuzzer(grasp_diff MAX_LEN 64)
+# The differential targets' corpora once more, checked as the fuzzing loop checks an execution
+# whose hash skips the exact oracle: sets of n <= 8 get everything, the others no exact Q, only
+# one algorithm's verify() and check_hull() plus the checks of every execution (differential.h).
+# A wrong certificate must fail here too (ci/mutants: certify_unscale_exponent).
+if(PQH_BUILD_TESTS AND NOT PQH_LIBFUZZER)
+  foreach(name quality_diff grasp_diff)
+    add_test(NAME fuzz_replay_${name}_without_exact_q COMMAND fuzz_${name} ${PROJECT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(fuzz_replay_${name}_without_exact_q PROPERTIES LABELS "replay"
+                         ENVIRONMENT "PQH_FUZZ_EXACT_EVERY=1000000007")
+  endforeach()
+endif()
 # mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh.cpp).
 pqh_add_fuzzer(mesh_parse LIBS pqh_mesh)
 

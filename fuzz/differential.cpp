@@ -1,8 +1,10 @@
 #include "differential.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "pqh/check_hull.h"
@@ -18,18 +20,57 @@ const std::vector<Algorithm>& fuzzed_algorithms() {
 
 namespace {
 
-// One execution in this many runs the exact oracle (libFuzzer builds; replay builds check all).
+// One execution in this many gets every check: PQH_FUZZ_EXACT_EVERY, else 16 in libFuzzer builds
+// and 1 (everything, always) in replay builds.
 std::uint64_t exact_every() {
 #ifdef PQH_FUZZ_SAMPLE_EXACT
+  constexpr long long kDefault = 16;
+#else
+  constexpr long long kDefault = 1;
+#endif
   static const std::uint64_t every = [] {
     const char* text = std::getenv("PQH_FUZZ_EXACT_EVERY");
-    const long long value = text ? std::atoll(text) : 16;
-    return value >= 1 ? static_cast<std::uint64_t>(value) : std::uint64_t{16};
+    const long long value = text ? std::atoll(text) : kDefault;
+    return static_cast<std::uint64_t>(value >= 1 ? value : kDefault);
   }();
   return every;
-#else
-  return 1;
-#endif
+}
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string bracket(const Result& result) {
+  return "[" + number(result.lower_bound) + ", " + number(result.upper_bound) + "]";
+}
+
+// A result's own bracket, read as certify() and settle() (core/src/quality.cpp) promise it: it
+// proves lower_bound <= Q <= upper_bound, so it is not empty; quality lies in it; force_closure
+// needs lower_bound > 0; error_bound covers the bracket's reach from quality; certified means
+// error_bound within the decision band.
+void check_own_bracket(const Points& points, const char* target, const Result& result, double band) {
+  const std::string name(to_string(result.algorithm));
+  const double lower = result.lower_bound, upper = result.upper_bound, q = result.quality;
+  if (std::isnan(lower) || std::isnan(upper) || !(lower <= upper)) {
+    finding(target, name + " proved an empty bracket " + bracket(result), points);
+  }
+  if (!(lower <= q && q <= upper)) {
+    finding(target, name + " quality " + number(q) + " lies outside its bracket " + bracket(result), points);
+  }
+  if (result.force_closure && !(lower > 0.0)) {
+    finding(target, name + " claims force closure on the bracket " + bracket(result), points);
+  }
+  if (!(result.error_bound >= q - lower && result.error_bound >= upper - q)) {
+    finding(target, name + " error_bound " + number(result.error_bound) + " is narrower than its bracket " +
+                        bracket(result) + " around " + number(q),
+            points);
+  }
+  if (result.certified && !(result.error_bound <= band)) {
+    finding(target, name + " certified with error_bound " + number(result.error_bound) + " above " + number(band),
+            points);
+  }
 }
 
 }  // namespace
@@ -41,8 +82,8 @@ Checks sampled_checks(const std::uint8_t* data, std::size_t size, const Points& 
   for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
   if (hash % exact_every() == 0) return checks;
   checks.exact = false;
-  checks.all_hulls = false;
-  checks.hull_algorithm = static_cast<std::size_t>((hash / exact_every()) % fuzzed_algorithms().size());
+  checks.every_algorithm = false;
+  checks.sampled_algorithm = static_cast<std::size_t>((hash / exact_every()) % fuzzed_algorithms().size());
   return checks;
 }
 
@@ -55,11 +96,9 @@ void finding(const char* target, const std::string& what, const Points& points) 
 void check_against_oracle(const Points& points, const char* target, const Checks& checks) {
   const bool exact_check = checks.exact;
   const bool valid = validate_points(points).is_ok();
-  Options options;
-  options.keep_hull = true;
   if (!valid) {
     for (Algorithm algorithm : fuzzed_algorithms()) {
-      const Result result = quality(points, algorithm, options);
+      const Result result = quality(points, algorithm);
       if (result.status != Status::invalid_input) {
         finding(target, std::string(to_string(algorithm)) + " accepted invalid points", points);
       }
@@ -73,16 +112,34 @@ void check_against_oracle(const Points& points, const char* target, const Checks
       finding(target, "oracle failed: " + std::string(to_string(exact.status)) + " " + exact.message, points);
     }
   }
-  const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
+  const double s = points.cwiseAbs().maxCoeff();
+  const double tolerance = 1e-9 * s;
+  const double band = std::max(Options{}.decision_band_factor * s, std::numeric_limits<double>::denorm_min());
   const Result* first = nullptr;
   std::vector<Result> results;
   results.reserve(fuzzed_algorithms().size());
+  double highest_lower = -std::numeric_limits<double>::infinity();
+  double lowest_upper = std::numeric_limits<double>::infinity();
+  const Result* highest_lower_of = nullptr;
+  const Result* lowest_upper_of = nullptr;
   for (Algorithm algorithm : fuzzed_algorithms()) {
+    const bool sampled = checks.every_algorithm || results.size() == checks.sampled_algorithm;
+    Options options;
+    options.keep_hull = sampled;  // check_hull() reads it
     results.push_back(quality(points, algorithm, options));
     const Result& result = results.back();
     const std::string name(to_string(algorithm));
     if (result.status != Status::ok && result.status != Status::not_full_dimensional) {
       finding(target, name + " returned " + std::string(to_string(result.status)) + ": " + result.message, points);
+    }
+    check_own_bracket(points, target, result, band);
+    if (result.lower_bound > highest_lower) highest_lower = result.lower_bound, highest_lower_of = &result;
+    if (result.upper_bound < lowest_upper) lowest_upper = result.upper_bound, lowest_upper_of = &result;
+    if (highest_lower_of && lowest_upper_of && highest_lower > lowest_upper) {
+      finding(target, "the proved brackets do not meet: " + std::string(to_string(highest_lower_of->algorithm)) + " " +
+                          bracket(*highest_lower_of) + ", " + std::string(to_string(lowest_upper_of->algorithm)) + " " +
+                          bracket(*lowest_upper_of),
+              points);
     }
     if (exact_check) {
       const oracle::Agreement agreement = oracle::compare(points, result, exact);
@@ -92,18 +149,26 @@ void check_against_oracle(const Points& points, const char* target, const Checks
                 points);
       }
     }
-    const oracle::Verdict verdict = oracle::verify(points, result);
-    if (!verdict.ok) {
-      finding(target, name + " certificate fails: " + std::string(oracle::to_string(verdict.findings[0].failure)) +
-                          ": " + verdict.findings[0].message,
-              points);
-    }
-    // A flat set has no d-dimensional hull to check, and pqh-fast's outside path builds none.
-    const bool hull_free = result.algorithm == Algorithm::pqh_fast && result.stats.hyperplanes_created == 0;
-    const bool hull_sampled = checks.all_hulls || results.size() - 1 == checks.hull_algorithm;
-    if (result.status == Status::ok && !hull_free && hull_sampled) {
-      const HullCheck hull = check_hull(points, result, options);
-      if (!hull.ok()) finding(target, name + " check_hull: " + hull.summary(), points);
+    if (sampled) {
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      if (!verdict.ok) {
+        finding(target, name + " certificate fails: " + std::string(oracle::to_string(verdict.findings[0].failure)) +
+                            ": " + verdict.findings[0].message,
+                points);
+      }
+      // Both brackets hold the exact Q (each rounded outward), so they meet.
+      if (verdict.lower_bound > result.upper_bound || result.lower_bound > verdict.upper_bound) {
+        finding(target, name + " bracket " + bracket(result) + " misses the one verify() proves exactly [" +
+                            number(verdict.lower_bound) + ", " + number(verdict.upper_bound) + "] (" +
+                            verdict.certificate + ")",
+                points);
+      }
+      // A flat set has no d-dimensional hull to check, and pqh-fast's outside path builds none.
+      const bool hull_free = result.algorithm == Algorithm::pqh_fast && result.stats.hyperplanes_created == 0;
+      if (result.status == Status::ok && !hull_free) {
+        const HullCheck hull = check_hull(points, result, options);
+        if (!hull.ok()) finding(target, name + " check_hull: " + hull.summary(), points);
+      }
     }
     if (!first) {
       first = &result;

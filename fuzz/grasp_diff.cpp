@@ -1,8 +1,9 @@
 // Fuzz target `grasp_diff`: bytes -> a grasp (2-5 contacts on a bar, box, cylinder or sphere, mu,
 // k <= 12, model, union or a Minkowski set of at most 64 wrenches) -> its wrenches, checked as in
-// quality_diff: on every execution the statuses, the certificates (exact verify()), the algorithms'
-// agreement and check_hull() on one algorithm's hull; on n <= 8 wrenches and on one execution in 16
-// by a hash of the input bytes, also the exact oracle and check_hull() on every hull.
+// quality_diff: on every execution the statuses, each result's bracket and their meeting, the
+// algorithms' agreement, and verify() (exact) and check_hull() on one algorithm chosen by a hash of
+// the input bytes; on n <= 8 wrenches and on one execution in 16 by the same hash, also the exact
+// oracle, verify() and check_hull() on every algorithm.
 // This is where the real degeneracy lives: each contact's k wrenches lie on an ellipse in a 2-flat.
 #include <cmath>
 #include <cstdint>

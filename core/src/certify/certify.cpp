@@ -304,6 +304,9 @@ Bracket certify(const Points& points, const Result& result) {
     for (int c = 0; c < d; ++c) y[static_cast<std::size_t>(c)] = -y[static_cast<std::size_t>(c)];
     if (normalise(y.data(), d, u)) try_direction(u);
   }
+#if PQH_MUTANT_certify_unscale_exponent  // mutant: the bracket scaled back to input units one binade too far
+  scaled.e += 1;
+#endif
   bracket.lower = unscale(lower, scaled.e, true);
   bracket.upper = unscale(upper, scaled.e, false);
   return bracket;
