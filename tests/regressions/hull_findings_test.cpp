@@ -6,11 +6,39 @@
 
 #include "corpus_file.h"
 #include "pqh/check_hull.h"
+#include "pqh/objects.h"
+#include "pqh/wrench.h"
 #include "pqh/oracle.h"
 #include "pqh/quality.h"
 
 namespace pqh {
 namespace {
+
+// pqh bench --only fig6's bar grasp #23 (4 contacts, 32 edges, mu 0.5): each contact's wrenches lie
+// on an ellipse in a 2-flat, and an apex coplanar with facets beyond the horizon pinches the visible
+// region (a sub-ridge shared by four new facets). Absorbing the coplanar facets beyond the pinch
+// repairs it; setting every pinched apex aside instead sets two points aside in quickhull and
+// leaves it uncertified, with a bracket [0.000839, 0.000940] around the answer of the others.
+TEST(HullRegression, PinchedHorizonOnABarGraspIsRepairedByAbsorption) {
+  const WrenchResult wrenches = build_wrenches(sample_grasp(Object::bar, 4, 32, 0.5, 7794174933476485990ULL));
+  ASSERT_TRUE(wrenches.outcome.is_ok()) << wrenches.outcome.message;
+  const Points& points = wrenches.wrenches;
+  const double s = points.cwiseAbs().maxCoeff();
+  const Result reference = quality(points, Algorithm::pqh_heap);
+  ASSERT_TRUE(reference.certified) << "pqh-heap";
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    Options options;
+    options.keep_hull = true;
+    const Result result = quality(points, algorithm, options);
+    ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
+    EXPECT_TRUE(result.certified) << to_string(algorithm) << ": [" << result.lower_bound << ", " << result.upper_bound << "]";
+    EXPECT_NEAR(result.quality, reference.quality, 1e-9 * s) << to_string(algorithm);
+    if (algorithm != Algorithm::pqh_fast) {
+      const HullCheck hull = check_hull(points, result, options);
+      EXPECT_TRUE(hull.ok()) << to_string(algorithm) << ": " << hull.summary();
+    }
+  }
+}
 
 // Dropping a point as within a facet's thickness loses it once the facets that replace that one tilt
 // past it: quickhull's full hull would have point 7 1.07e-9 beyond facet 24, at a check tolerance of

@@ -141,8 +141,9 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   }
   // The cone's sub-ridges (each new facet's ridges through the apex), keyed on their other
   // vertices: on a closed horizon each occurs exactly twice. Otherwise the visible region is
-  // pinched there (the apex coplanar with facets beyond the horizon), and the apex is set aside
-  // (skip_apex).
+  // pinched there, which happens when the apex is coplanar with facets beyond the horizon (a
+  // grasp's ellipse of wrenches: pqh bench --only fig6, bar grasps with 32 edges); absorbing the
+  // coplanar ones removes the pinch, and a pinch they cannot repair sets the apex aside.
   sub_ridges_.clear();
   for (std::size_t k = 0; k < horizon_.size(); ++k) {
     const HorizonRidge& ridge = horizon_[k];
@@ -164,9 +165,28 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
       sub_ridges_.push_back(sub);
     }
   }
-  pinched_ = !pair_by_hash();
+  pinched_ = false;
   dented_ = false;
-  return !pinched_ && absorb_for_convexity(absorb);
+  if (pair_by_hash()) return absorb_for_convexity(absorb);
+  // A key seen other than twice: sort to find the groups, and absorb the facets beyond the ridges
+  // of each group that can be absorbed (the apex coplanar with them), which removes the pinch.
+  std::sort(sub_ridges_.begin(), sub_ridges_.end());
+  bool absorbed = false;
+  for (std::size_t i = 0; i < sub_ridges_.size();) {
+    std::size_t end = i + 1;
+    while (end < sub_ridges_.size() && sub_ridges_[end].key == sub_ridges_[i].key) ++end;
+    if (end - i != 2) {
+      bool repaired = false;
+      for (std::size_t j = i; j < end; ++j) {
+        repaired = absorb(horizon_[static_cast<std::size_t>(sub_ridges_[j].facet)].beyond) || repaired;
+      }
+      pinched_ = pinched_ || !repaired;
+      absorbed = absorbed || repaired;
+    }
+    i = end;
+  }
+  if (!absorbed) pinched_ = true;  // a bad key that absorbed nothing cannot be coned
+  return absorbed;
 }
 
 // The dent rule: two new facets sharing a sub-ridge through the apex must be convex there, as must
@@ -266,7 +286,7 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
   return absorbed;
 }
 
-// A pinched horizon, or a dent no absorption repairs: the apex is set aside, as qhull sets aside a
+// A pinch or a dent no absorption repairs: the apex is set aside, as qhull sets aside a
 // point it cannot add without a merge, and the expansion loop goes on without it
 // (corpus/quality_diff/regression-pinched-horizon.bin: a 3-contact, 8-edge grasp nudged by 9.3e-10,
 // whose cone would share a sub-ridge among four new facets). The point leaves every outside set, so
