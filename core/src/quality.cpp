@@ -185,6 +185,7 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   input.exponent = exponent;
   input.tolerances.scale = scale;
   input.tolerances.coplanar = options.rounding_factor * d * kUnitRoundoff * scale;
+  input.tolerances.degenerate_height = options.degenerate_height_factor * scale;
   input.tolerances.flat_check = options.flat_check_factor * n_or_d * kUnitRoundoff * scale;
   input.options = options;
   input.algorithm = algorithm == Algorithm::pqh_fast ? Algorithm::pqh_heap : algorithm;

@@ -14,18 +14,15 @@
 namespace pqh {
 namespace {
 
-// pqh bench --only fig6's bar grasp #23 (4 contacts, 32 edges, mu 0.5): each contact's wrenches lie
-// on an ellipse in a 2-flat, and an apex coplanar with facets beyond the horizon pinches the visible
-// region (a sub-ridge shared by four new facets). Absorbing the coplanar facets beyond the pinch
-// repairs it; setting every pinched apex aside instead sets two points aside in quickhull and
-// leaves it uncertified, with a bracket [0.000839, 0.000940] around the answer of the others.
-TEST(HullRegression, PinchedHorizonOnABarGraspIsRepairedByAbsorption) {
-  const WrenchResult wrenches = build_wrenches(sample_grasp(Object::bar, 4, 32, 0.5, 7794174933476485990ULL));
+// A 4-contact, 32-edge bar grasp (mu 0.5) of pqh bench --only fig6: every algorithm certified and
+// in agreement, and every hull valid. Each contact's wrenches lie on an ellipse in a 2-flat.
+void expect_bar_grasp_certified(std::uint64_t seed) {
+  const WrenchResult wrenches = build_wrenches(sample_grasp(Object::bar, 4, 32, 0.5, seed));
   ASSERT_TRUE(wrenches.outcome.is_ok()) << wrenches.outcome.message;
   const Points& points = wrenches.wrenches;
   const double s = points.cwiseAbs().maxCoeff();
   const Result reference = quality(points, Algorithm::pqh_heap);
-  ASSERT_TRUE(reference.certified) << "pqh-heap";
+  ASSERT_TRUE(reference.certified) << "pqh-heap, seed " << seed;
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     Options options;
     options.keep_hull = true;
@@ -39,6 +36,17 @@ TEST(HullRegression, PinchedHorizonOnABarGraspIsRepairedByAbsorption) {
     }
   }
 }
+
+// fig6's grasp #23: an apex coplanar with facets beyond the horizon pinches the visible region (a
+// sub-ridge shared by four new facets). Absorbing the coplanar facets repairs it; setting every
+// pinched apex aside instead sets two points aside in quickhull and leaves it uncertified, with a
+// bracket [0.000839, 0.000940] around the others' answer.
+TEST(HullRegression, PinchedHorizonOnABarGraspIsRepairedByAbsorption) { expect_bar_grasp_certified(7794174933476485990ULL); }
+
+// fig6's grasp #16: new facets with apexes within 1e-7 s of their ridges' affine hulls, coplanar
+// with the facets beyond. Absorbing those facets (degenerate_height_factor) keeps quickhull
+// certified; building the flat facets instead, it answers 0 against the others' 0.0195, uncertified.
+TEST(HullRegression, DegenerateFacetsOnABarGraspAreAbsorbed) { expect_bar_grasp_certified(7234659255825393233ULL); }
 
 // Dropping a point as within a facet's thickness loses it once the facets that replace that one tilt
 // past it: quickhull's full hull would have point 7 1.07e-9 beyond facet 24, at a check tolerance of

@@ -47,6 +47,12 @@ struct Options {
   std::int64_t iteration_factor{4};
   /// Keep the final (partial) hull's facets in Result::hull, for check_hull() and tests.
   bool keep_hull{false};
+  /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
+  /// horizon ridge, with a plane that is not refined, is not built when the apex is coplanar with
+  /// the facet beyond that ridge: that facet is absorbed into the visible set instead
+  /// (core/src/hull/expand.h, build_horizon). 1e-7 ~ sqrt(u); the case is `rbox 30 D6 C2,1e-13`
+  /// (nearly adjacent points) and 4 x 32 bar grasps (pqh bench --only fig6).
+  double degenerate_height_factor{1e-7};
   /// DESIGN.md's band: a decision is owed when |Q| > decision_band_factor * s, and a result is
   /// certified when its proved bracket puts it within that of the exact Q (quality.cpp, settle).
   double decision_band_factor{1e-9};

@@ -18,6 +18,7 @@ namespace pqh::hull {
 struct Tolerances {
   double scale{1.0};              ///< s = max |p_ij| of the scaled points
   double coplanar{0.0};           ///< eps = rounding_factor * d * u * s
+  double degenerate_height{0.0};  ///< Options::degenerate_height_factor * s
   double flat_check{0.0};         ///< simplex height under which affine_rank() decides flatness
 };
 

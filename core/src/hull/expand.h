@@ -104,6 +104,16 @@ bool Engine<D>::bridges(std::int32_t slot, std::int32_t apex) {
 // Collects the horizon ridges and the hyperplane of each new facet (refined or exact where thin,
 // refined_plane.h). Returns true when it absorbed a facet, so the caller grows the visible set
 // again.
+//
+// Degenerate facets: a new facet whose apex lies within degenerate_height of its ridge's affine
+// hull, with a plane that is not refined, is nearly flat against its ridge. When the apex is also
+// coplanar with the non-visible facet N beyond that ridge (within N's thickness), N is made visible
+// ("absorbed", as qhull merges a coplanar horizon facet) and the flat facet is never built: coning
+// over N's region from a point in N's hyperplane keeps N's vertices on the hull. An apex clearly
+// below N is not absorbed (coning over N's ridges from below would leave N's far vertices outside),
+// and absorbing never takes the last facet outside the visible region, so a horizon remains
+// (corpus/quality_diff/regression-needle-no-horizon.bin). A refined or exact plane is built however
+// thin, and the dent rule judges it (corpus/lemmas/regression-refined-thin-facet-is-built.bin).
 template <int D>
 bool Engine<D>::build_horizon(std::int32_t apex) {
   horizon_.clear();
@@ -121,12 +131,15 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
     }
   }
   ridge_begin_.push_back(static_cast<std::uint32_t>(horizon_.size()));
+  const double degenerate = input_.tolerances.degenerate_height;
+  bool absorbed = false;
   const auto absorb = [&](std::int32_t slot) {
     FacetRecord<D>& beyond = arena_[slot];
     if (beyond.visible || beyond.apex_distance < -beyond.thickness) return false;
     if (static_cast<std::int64_t>(visible_.size()) + 1 >= arena_.live_count()) return false;
     beyond.visible = true;
     visible_.push_back(slot);
+    absorbed = true;
     return true;
   };
   for (const HorizonRidge& ridge : horizon_) {
@@ -138,7 +151,9 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
     }
     corners[D - 1] = point(apex);
     planes_.push_back(facet_plane<D>(corners, interior_.data(), refine_aspect_));
+    if (planes_.back().apex_height < degenerate && !(planes_.back().tilt > 0.0)) absorb(ridge.beyond);
   }
+  if (absorbed) return true;
   // The cone's sub-ridges (each new facet's ridges through the apex), keyed on their other
   // vertices: on a closed horizon each occurs exactly twice. Otherwise the visible region is
   // pinched there, which happens when the apex is coplanar with facets beyond the horizon (a
@@ -171,7 +186,6 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   // A key seen other than twice: sort to find the groups, and absorb the facets beyond the ridges
   // of each group that can be absorbed (the apex coplanar with them), which removes the pinch.
   std::sort(sub_ridges_.begin(), sub_ridges_.end());
-  bool absorbed = false;
   for (std::size_t i = 0; i < sub_ridges_.size();) {
     std::size_t end = i + 1;
     while (end < sub_ridges_.size() && sub_ridges_[end].key == sub_ridges_[i].key) ++end;
