@@ -101,7 +101,9 @@ void settle(const Points& points, double s, const Options& options, const MinNor
 
 }  // namespace
 
-Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
+namespace {
+
+Result run_once(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
   const auto start = std::chrono::steady_clock::now();
   Result result;
   result.algorithm = algorithm;
@@ -233,6 +235,27 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   result.nearest_offset = run.nearest.offset;
   if (options.keep_hull) result.hull = std::move(run.hull);
   return finish();
+}
+
+}  // namespace
+
+// The plane construction is the one choice of the engine that the certificate can arbitrate: exact
+// planes for thin facets beyond refinement (the default) certify sets whose QR planes tilt into
+// folds, and QR planes certify a few whose exact slivers the dent rules cannot repair (4 x 32
+// grasps on flat mesh faces, pqh bench --only meshes). So an answer built on a hull and not
+// certified is computed again with the other choice, and the narrower bracket is kept.
+Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
+  Result result = run_once(points, algorithm, options, observer);
+  if (result.status != Status::ok || result.certified || result.stats.hyperplanes_created == 0) return result;
+  Options other = options;
+  other.exact_thin_planes = !options.exact_thin_planes;
+  Result again = run_once(points, algorithm, other, nullptr);
+  const double seconds = result.stats.seconds + again.stats.seconds;
+  const std::int64_t tests = result.stats.distance_tests + again.stats.distance_tests;
+  if (again.status == Status::ok && (again.certified || again.error_bound < result.error_bound)) result = std::move(again);
+  result.stats.seconds = seconds;
+  result.stats.distance_tests = tests;
+  return result;
 }
 
 }  // namespace pqh

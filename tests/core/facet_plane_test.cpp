@@ -81,7 +81,7 @@ TEST(FacetPlane, TwoNearDuplicatePairsGetTheExactNormal) {
     const Plane<4> qr = plane_through<4>(corners, interior.data());
     Plane<4> refined = qr;
     const bool refinable = refine_thin_plane<4>(corners, interior.data(), refined);
-    const Plane<4> plane = facet_plane<4>(corners, interior.data(), 1e3);
+    const Plane<4> plane = facet_plane<4>(corners, interior.data(), 1e3, true);
     ASSERT_GT(plane.tilt, 0.0) << "trial " << trial;
     EXPECT_LE(sin2_from_exact<4>(v, plane.normal), plane.tilt * plane.tilt) << "trial " << trial;
     EXPECT_LT(plane.tilt, 64 * 0x1p-53) << "trial " << trial;

@@ -63,6 +63,11 @@ struct Options {
   /// the contract resolves hides within a facet's thickness; below it the QR plane stands, since
   /// refining every facet costs 2.5 times the run on a 10k cube. 0 refines every facet.
   double refine_thickness_factor{1e-10};
+  /// A thin facet whose refinement cannot certify its tilt gets the exact plane
+  /// (core/src/hull/exact_plane.cpp); false keeps its QR plane and thickness. quality() runs again
+  /// with the other choice when the first run's answer is not certified, and keeps the narrower
+  /// bracket: each choice has inputs only the other certifies (docs/design.md, section 5.2).
+  bool exact_thin_planes{true};
   /// Flatness is the contract's affine_rank() < d; it is asked only when the greedy initial simplex
   /// has a height below flat_check_factor * max(n, d) * u * s, since a simplex of heights h bounds
   /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold

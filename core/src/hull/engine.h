@@ -172,6 +172,9 @@ class Engine final : public PartialHull {
   std::vector<std::int32_t> beyond_;  ///< the facets across the horizon, once each
   std::vector<SubRidge> sub_ridges_;
   std::vector<std::pair<SubRidge, SubRidge>> pairs_;  ///< sub-ridges shared by two new facets
+  std::vector<std::int32_t> mates_;  ///< absorb_for_convexity: each new facet's cone mates, D per facet
+  std::vector<std::uint32_t> near_mark_;  ///< absorb_for_convexity: per point, the stamp it was tested at
+  std::uint32_t near_stamp_{0};
   struct HashSlot {
     std::uint32_t stamp;
     std::uint32_t count;

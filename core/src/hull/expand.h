@@ -150,7 +150,7 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
       if (j != ridge.slot) corners[static_cast<std::size_t>(m++)] = point(visible.vertices[static_cast<std::size_t>(j)]);
     }
     corners[D - 1] = point(apex);
-    planes_.push_back(facet_plane<D>(corners, interior_.data(), refine_aspect_));
+    planes_.push_back(facet_plane<D>(corners, interior_.data(), refine_aspect_, input_.options.exact_thin_planes));
     if (planes_.back().apex_height < degenerate && !(planes_.back().tilt > 0.0)) absorb(ridge.beyond);
   }
   if (absorbed) return true;
@@ -226,6 +226,14 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
 //   beyond and the visible facet is truly visible: exact convexity holds there. A height of exactly
 //   0.0 is not below (corpus/lemmas/regression-apex-on-the-beyond-facet*.bin), and a ridge of an
 //   absorbed facet is always tested (corpus/quality_diff/regression-dent-across-absorbed-facet.bin).
+// - Rounding can also fold a cone two ridges away, where no test next to a ridge sees it
+//   (corpus/quality_diff/regression-fold-two-ridges-away*.bin; a 4 x 32 grasp on the angle_block
+//   mesh, pqh bench --only meshes). So a new facet whose ridge the apex sees within thickness (the
+//   visible facet absorbed, or the apex within the beyond facet's thickness) is also tested two
+//   ridges away, across flat sub-ridges only: against the ridge vertices of its mates' mates and the
+//   far vertex beyond each mate, a mate counting when its far vertex lies within the facet's
+//   thickness of the facet's hyperplane (only there can neighbouring facets' rounding add up). That
+//   restriction is a judgement, not a proof. A dent found so is repaired like one next to a ridge.
 // The certificate does not rely on any of this: certify() reads the hull that results. Returns
 // whether it absorbed.
 template <int D>
@@ -242,7 +250,19 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     return arena_[visible_.front()].apex_distance > band && !(std::fabs(arena_[slot].apex_distance) > eps_) &&
            absorb(slot);
   };
+  // The beyond facet's vertex off a horizon ridge (-1 once that facet is absorbed).
+  const auto off_ridge = [&](const HorizonRidge& ridge) -> std::int32_t {
+    const FacetRecord<D>& beyond = arena_[ridge.beyond];
+    if (beyond.visible) return -1;
+    for (int j = 0; j < D; ++j) {
+      if (beyond.neighbours[static_cast<std::size_t>(j)] == ridge.visible) return beyond.vertices[static_cast<std::size_t>(j)];
+    }
+    return -1;
+  };
   bool absorbed = false;
+  // mates_[D k + j]: the new facet across k's sub-ridge without visible.vertices[j], when that
+  // one's far vertex lies within k's thickness of k's hyperplane (a flat sub-ridge); else -1.
+  mates_.assign(horizon_.size() * D, -1);
   for (const auto& [a, b] : pairs_) {
     const HorizonRidge& ridge_a = horizon_[static_cast<std::size_t>(a.facet)];
     const HorizonRidge& ridge_b = horizon_[static_cast<std::size_t>(b.facet)];
@@ -255,6 +275,8 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
     const double height_a = height(plane_a, far_b);
     const double height_b = height(plane_b, far_a);
     const bool beyond_thickness = height_a > thickness(plane_a) || height_b > thickness(plane_b);
+    if (height_a > -thickness(plane_a)) mates_[static_cast<std::size_t>(a.facet) * D + static_cast<std::size_t>(a.slot)] = b.facet;
+    if (height_b > -thickness(plane_b)) mates_[static_cast<std::size_t>(b.facet) * D + static_cast<std::size_t>(b.slot)] = a.facet;
     if (beyond_thickness || (strict_dents_ && (height_a > eps_ || height_b > eps_))) {
       bool first = absorb_above(ridge_a.beyond);
       bool second = absorb_above(ridge_b.beyond);
@@ -295,6 +317,46 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
         }
       }
       break;
+    }
+  }
+  // Two ridges away (see the comment above). After an absorption the horizon is built again first.
+  if (absorbed) return true;
+  for (std::size_t k = 0; k < horizon_.size(); ++k) {
+    const HorizonRidge& ridge = horizon_[k];
+    const FacetRecord<D>& seen = arena_[ridge.visible];
+    const FacetRecord<D>& beyond = arena_[ridge.beyond];
+    if (beyond.visible || (seen.apex_distance > seen.thickness && beyond.apex_distance < -beyond.thickness)) continue;
+    // Each vertex once: the new facet's own are marked first.
+    if (++near_stamp_ == 0) std::fill(near_mark_.begin(), near_mark_.end(), 0u), near_stamp_ = 1;
+    if (near_mark_.empty()) near_mark_.assign(static_cast<std::size_t>(n_), 0u);
+    for (int j = 0; j < D; ++j) {
+      if (j != ridge.slot) near_mark_[static_cast<std::size_t>(seen.vertices[static_cast<std::size_t>(j)])] = near_stamp_;
+    }
+    const double limit = thickness(planes_[k]);
+    const auto dents = [&](std::int32_t vertex) {
+      if (vertex < 0 || near_mark_[static_cast<std::size_t>(vertex)] == near_stamp_) return false;
+      near_mark_[static_cast<std::size_t>(vertex)] = near_stamp_;
+      ++stats_.distance_tests;
+      return height(planes_[k], vertex) > limit;
+    };
+    bool dent = false;
+    for (int i = 0; i < D && !dent; ++i) {
+      const std::int32_t mate = mates_[k * D + static_cast<std::size_t>(i)];
+      if (mate < 0) continue;
+      dent = dents(off_ridge(horizon_[static_cast<std::size_t>(mate)]));
+      for (int j = 0; j < D && !dent; ++j) {
+        const std::int32_t next = mates_[static_cast<std::size_t>(mate) * D + static_cast<std::size_t>(j)];
+        if (next < 0) continue;
+        const HorizonRidge& far = horizon_[static_cast<std::size_t>(next)];
+        for (int m = 0; m < D && !dent; ++m) {
+          if (m != far.slot) dent = dents(arena_[far.visible].vertices[static_cast<std::size_t>(m)]);
+        }
+      }
+    }
+    if (dent) {
+      const bool repaired = absorb_above(ridge.beyond) || absorb_coplanar(ridge.beyond);
+      absorbed = absorbed || repaired;
+      dented_ = dented_ || !repaired;
     }
   }
   return absorbed;

@@ -110,7 +110,7 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
       corners[m] = point(chosen[c]);
       ++m;
     }
-    set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_), D - 1);  // as listed
+    set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_, input_.options.exact_thin_planes), D - 1);  // as listed
   }
   stats_.points_added = D + 1;
   stats_.hyperplanes_created = D + 1;

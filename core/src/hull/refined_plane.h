@@ -261,12 +261,14 @@ void exact_plane(const std::array<const double*, D>& vertices, const double* int
 }
 
 /// The hyperplane of a facet: plane_through(), refined when its longest edge exceeds `aspect`
-/// times its QR height, and exact when refinement cannot certify it.
+/// times its QR height, and exact when refinement cannot certify it and `exact` (else the QR plane
+/// stands, with the thickness its conditioning gives it).
 template <int D>
-Plane<D> facet_plane(const std::array<const double*, D>& vertices, const double* interior, double aspect) {
+Plane<D> facet_plane(const std::array<const double*, D>& vertices, const double* interior, double aspect,
+                     bool exact) {
   Plane<D> plane = plane_through<D>(vertices, interior);
   const bool thin = !(plane.qr_height > 0.0) || plane.max_edge > aspect * plane.qr_height;
-  if (thin && !refine_thin_plane<D>(vertices, interior, plane)) exact_plane<D>(vertices, interior, plane);
+  if (thin && !refine_thin_plane<D>(vertices, interior, plane) && exact) exact_plane<D>(vertices, interior, plane);
   return plane;
 }
 
