@@ -77,7 +77,7 @@ pqh_add_fuzzer(parse LIBS pqh_io)
 pqh_add_fuzzer(quality_diff DEGENERACY_MUTATOR MAX_LEN 1154)
 pqh_add_fuzzer(lemmas DEGENERACY_MUTATOR MAX_LEN 1154)
 pqh_add_fuzzer(grasp_diff MAX_LEN 64)
-# mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh.cpp).
+# mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh*.cpp).
 pqh_add_fuzzer(mesh_parse LIBS pqh_mesh)
 
 # Encodes qhull point files as codec.h bytes for the geometric targets' seed corpora.

@@ -10,9 +10,17 @@ target_include_directories(pqh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(pqh_io PUBLIC pqh_core PRIVATE nlohmann_json::nlohmann_json pqh_warnings)
 
 # pqh::mesh: closed triangle meshes (OFF, OBJ, STL, PLY) read and checked by CGAL, and grasps sampled
-# on them. CGAL stays inside io/mesh.cpp, the only CGAL translation unit of tools/.
+# on them. CGAL stays inside io/mesh_read.cpp and io/mesh_surface.cpp, the only CGAL translation
+# units of tools/; the reader's other stages (io/mesh_detail.h) include no CGAL.
 find_package(CGAL REQUIRED)
-add_library(pqh_mesh io/mesh.cpp io/mesh_grasp.cpp)
+add_library(pqh_mesh
+  io/mesh.cpp
+  io/mesh_records.cpp
+  io/mesh_read.cpp
+  io/mesh_soup.cpp
+  io/mesh_surface.cpp
+  io/mesh_measure.cpp
+  io/mesh_grasp.cpp)
 add_library(pqh::mesh ALIAS pqh_mesh)
 target_include_directories(pqh_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(pqh_mesh PUBLIC pqh_core PRIVATE CGAL::CGAL pqh_warnings)

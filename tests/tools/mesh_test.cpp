@@ -1,5 +1,6 @@
-// Tests for tools/io/mesh.cpp: every broken file of corpus/meshes/ is refused with its reason, and
-// every good object's volume and centre of mass match an independent computation written here.
+// Tests for the mesh reader (tools/io/mesh*.cpp): every broken file of corpus/meshes/ is refused
+// with its reason, and every good object's volume and centre of mass match an independent
+// computation written here.
 #include <gtest/gtest.h>
 
 #include <cmath>

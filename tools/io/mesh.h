@@ -1,8 +1,9 @@
 #pragma once
 // Closed triangle meshes from OFF, OBJ, STL (ASCII and binary) and PLY files, for grasps on real
-// objects (DESIGN.md, "Files and the command line"). CGAL reads and checks them inside mesh.cpp;
-// this header is CGAL-free. A file is refused with one line naming the problem when it is empty,
-// damaged, open, non-manifold, several bodies, self-intersecting or of zero volume.
+// objects (DESIGN.md, "Files and the command line"). CGAL reads and checks them inside
+// mesh_read.cpp and mesh_surface.cpp; this header is CGAL-free. A file is refused with one line
+// naming the problem when it is empty, damaged, open, non-manifold, several bodies,
+// self-intersecting or of zero volume.
 
 #include <cstdint>
 #include <string>
