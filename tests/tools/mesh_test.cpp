@@ -130,6 +130,27 @@ TEST(ReadMesh, ChecksOffHeaderCountsBeforeCgalReadsThem) {
   EXPECT_DOUBLE_EQ(homogeneous.mesh.volume, 1.0 / 48.0);
 }
 
+// CGAL's OFF scanner reads every record the header announces; past the end of the file it reads
+// the colour of a COFF vertex line it never read, from an empty vector. The records' end is
+// checked first.
+TEST(ReadMesh, RefusesAnOffFileThatEndsBeforeTheRecordsItsHeaderAnnounces) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/coff-ends-before-its-vertices.off");
+  EXPECT_EQ(seed, "COFF4 4 0");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::off).outcome.message,
+            "the file ends after 0 of the 4 vertices its OFF header announces");
+  EXPECT_EQ(read_mesh("COFF\n4 4 0\n0 0 0 9 9 9\n1 0 0 9 9 9\n", MeshFormat::off).outcome.message,
+            "the file ends after 2 of the 4 vertices its OFF header announces");
+  EXPECT_EQ(read_mesh("STOFF\n4 4 0\n# only a comment\n\n", MeshFormat::off).outcome.message,
+            "the file ends after 0 of the 4 vertices its OFF header announces");
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + vertices + "3 0 2 1\n3 0 1 3\n", MeshFormat::off).outcome.message,
+            "the file ends after 2 of the 4 faces its OFF header announces");
+  EXPECT_TRUE(read_mesh("OFF\n4 4 0\n" + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3", MeshFormat::off)
+                  .outcome.is_ok())
+      << "the last record needs no newline";
+}
+
 TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
   std::string cube = bytes_of(corpus("cube_ascii.ply"));
   EXPECT_TRUE(read_mesh(cube, MeshFormat::ply).outcome.is_ok());

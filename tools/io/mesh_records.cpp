@@ -113,6 +113,16 @@ Outcome check_off_records(std::string_view bytes, std::size_t position, const st
     }
     ++record;
   }
+  // Past the end of the file CGAL's scanner still reads the records the header announces: for a
+  // vertex it never read, it takes the colour and texture from an empty line's entries.
+  if (record < vertices) {
+    return Outcome::invalid("the file ends after " + std::to_string(record) + " of the " + std::to_string(vertices) +
+                            " vertices its OFF header announces");
+  }
+  if (record < vertices + faces) {
+    return Outcome::invalid("the file ends after " + std::to_string(record - vertices) + " of the " +
+                            std::to_string(faces) + " faces its OFF header announces");
+  }
   return Outcome::success();
 }
 
