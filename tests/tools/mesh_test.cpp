@@ -151,6 +151,23 @@ TEST(ReadMesh, RefusesAnOffFileThatEndsBeforeTheRecordsItsHeaderAnnounces) {
       << "the last record needs no newline";
 }
 
+// CGAL's OFF header reader takes the character after the keyword as the keyword's end: a '#' there
+// began no comment for it, and it read the comment's numbers as the counts, past the records the
+// checks before CGAL had read (a face count of -1 cast to size_t). Both now read a comment.
+TEST(ReadMesh, TakesACommentRightAfterTheOffKeywordForAComment) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/off-comment-right-after-the-keyword.off");
+  EXPECT_EQ(seed, "OFF#4 4 0\n0 0 0\n1 0 1\n3 0 1\n3 0 1\n-1");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::off).outcome.message, "empty: the file holds no vertices and no faces")
+      << "the counts are the line after the comment: 0 0 0";
+  const std::string tetrahedron = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const std::string header : {"OFF# a tetrahedron\n4 4 0\n", "# made by hand\nOFF#\n4 4 0\n"}) {
+    const MeshFile file = read_mesh(header + tetrahedron, MeshFormat::off);
+    ASSERT_TRUE(file.outcome.is_ok()) << header << file.outcome.message;
+    EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
+  }
+}
+
 TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
   std::string cube = bytes_of(corpus("cube_ascii.ply"));
   EXPECT_TRUE(read_mesh(cube, MeshFormat::ply).outcome.is_ok());

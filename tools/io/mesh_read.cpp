@@ -182,6 +182,26 @@ std::string diagnose_line(std::string_view bytes, std::size_t position, std::siz
   return "";
 }
 
+// Where OFF's keyword ends, found as CGAL's header reader finds it: past blank space and '#'
+// comment lines, the first word's letters and digits, which hold "OFF" (check_off() refuses a file
+// whose first word does not). @return text.size() if there is no keyword.
+std::size_t keyword_end(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+    } else if (text[i] == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else {
+      break;
+    }
+  }
+  const std::size_t start = i;
+  while (i < text.size() && std::isalnum(static_cast<unsigned char>(text[i]))) ++i;
+  const std::size_t off = text.substr(start, i - start).find("OFF");
+  return off == std::string::npos ? text.size() : start + off + 3;
+}
+
 // Runs CGAL's reader for the format. @return "" or why it failed.
 template <class PointType>
 std::string run_reader(std::string_view bytes, MeshFormat format, PointList<PointType>& points,
@@ -198,6 +218,11 @@ std::string run_reader(std::string_view bytes, MeshFormat format, PointList<Poin
         std::isdigit(static_cast<unsigned char>(text[keyword + 3]))) {
       text.insert(keyword + 3, "\n");
     }
+    // CGAL's header reader takes the one character after the keyword as the keyword's end, so a
+    // '#' there does not start a comment for it, and it would read counts from the comment that
+    // check_off() skipped ("OFF#4 4 0"); a space keeps the comment a comment for both.
+    const std::size_t end = keyword_end(text);
+    if (end < text.size() && text[end] == '#') text.insert(end, " ");
   }
   std::istringstream stream{text, std::ios::in | std::ios::binary};
   bool ok = false;
