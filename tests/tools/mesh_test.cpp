@@ -176,6 +176,23 @@ TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
             "PLY header line 7: vertex coordinate z has type 'int' (float or double needed)");
 }
 
+// CGAL reads a vertex coordinate from the first property of its name as a number: a list of that
+// name was a null pointer to it (mesh_parse under UBSan, now the seed ply-vertex-coordinate-list.ply).
+TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-vertex-coordinate-list.ply");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message,
+            "PLY header line 6: vertex coordinate z is a list (a scalar float or double needed)");
+  std::string cube = bytes_of(corpus("cube_ascii.ply"));
+  cube.replace(cube.find("property float z"), 16, "property list uchar float z\nproperty float z");
+  EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message,
+            "PLY header line 7: vertex coordinate z is a list (a scalar float or double needed)");
+  cube = bytes_of(corpus("cube_ascii.ply"));
+  cube.replace(cube.find("property list"), 13, "property list uchar int z\nproperty list");
+  EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message.find("is a list"), std::string::npos)
+      << "a list named z in the face element is not a vertex coordinate";
+}
+
 TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {
   MeshFormat format{};
   ASSERT_TRUE(mesh_format_of("parts/featuretype.STL", format));

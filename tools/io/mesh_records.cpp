@@ -283,6 +283,14 @@ Outcome check_ply(std::string_view bytes) {
           return Outcome::invalid("PLY header line " + std::to_string(number) + ": list count type '" + count_type +
                                   "' is not supported (use uchar or ushort)");
         }
+        // CGAL takes a coordinate from the first property of its name, as a number, whatever it is.
+        std::string index_type;
+        std::string name;
+        words >> index_type >> name;
+        if ((element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z")) {
+          return Outcome::invalid("PLY header line " + std::to_string(number) + ": vertex coordinate " + name +
+                                  " is a list (a scalar float or double needed)");
+        }
       } else {
         std::string name;
         words >> name;
