@@ -193,6 +193,24 @@ TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
       << "a list named z in the face element is not a vertex coordinate";
 }
 
+// CGAL reads vertex and face colours when each channel has a uchar under its long or short name,
+// and then all three under red's naming: here green is a float, g a uchar, and green was read as a
+// uchar through a null pointer. A colour's name must hold a uchar.
+TEST(ReadMesh, RefusesAPlyColourChannelThatIsNotAUchar) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-colour-channel-not-uchar.ply");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message,
+            "PLY header line 8: colour green has type 'float' (uchar needed)");
+  std::string mixed = seed;
+  mixed.replace(mixed.find("property float green"), 20, "property list uchar uchar green");
+  EXPECT_EQ(read_mesh(mixed, MeshFormat::ply).outcome.message, "PLY header line 8: colour green is a list (a uchar needed)");
+  std::string uchar = seed;  // every channel a uchar: read, colours and all
+  uchar.replace(uchar.find("property float green"), 20, "property uchar green");
+  const MeshFile file = read_mesh(uchar, MeshFormat::ply);
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
+}
+
 TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {
   MeshFormat format{};
   ASSERT_TRUE(mesh_format_of("parts/featuretype.STL", format));

@@ -244,6 +244,16 @@ Outcome check_ply(std::string_view bytes) {
   const auto vertex_complete = [&]() {
     return !(element == "vertex" || element == "vertices") || coordinates == 7;  // bits x, y, z
   };
+  // CGAL reads the colours of vertices and faces when each channel has a uchar property under its
+  // long or short name (red or r, ...), and then all three under the name red's kind picked: a
+  // channel of another type under that name was a null pointer to it. So every property of a
+  // colour's name there is a uchar.
+  const auto colour_ok = [&](const std::string& name, const std::string& kind) {
+    static const char* const kColours[] = {"red", "green", "blue", "r", "g", "b"};
+    const bool read = element == "vertex" || element == "vertices" || element == "face" || element == "faces";
+    return !read || std::find(std::begin(kColours), std::end(kColours), name) == std::end(kColours) ||
+           kind == "uchar" || kind == "uint8";
+  };
   while (std::getline(header, line)) {
     ++number;
     std::istringstream words(line);
@@ -291,6 +301,10 @@ Outcome check_ply(std::string_view bytes) {
           return Outcome::invalid("PLY header line " + std::to_string(number) + ": vertex coordinate " + name +
                                   " is a list (a scalar float or double needed)");
         }
+        if (!colour_ok(name, kind)) {
+          return Outcome::invalid("PLY header line " + std::to_string(number) + ": colour " + name +
+                                  " is a list (a uchar needed)");
+        }
       } else {
         std::string name;
         words >> name;
@@ -300,6 +314,10 @@ Outcome check_ply(std::string_view bytes) {
             kind != "double" && kind != "float64") {
           return Outcome::invalid("PLY header line " + std::to_string(number) + ": vertex coordinate " + name +
                                   " has type '" + kind + "' (float or double needed)");
+        }
+        if (!colour_ok(name, kind)) {
+          return Outcome::invalid("PLY header line " + std::to_string(number) + ": colour " + name + " has type '" +
+                                  kind + "' (uchar needed)");
         }
         if (name == "x") coordinates |= 1;
         if (name == "y") coordinates |= 2;
