@@ -151,9 +151,10 @@ TEST(ReadMesh, RefusesAnOffFileThatEndsBeforeTheRecordsItsHeaderAnnounces) {
       << "the last record needs no newline";
 }
 
-// CGAL's OFF header reader takes the character after the keyword as the keyword's end: a '#' there
-// began no comment for it, and it read the comment's numbers as the counts, past the records the
-// checks before CGAL had read (a face count of -1 cast to size_t). Both now read a comment.
+// CGAL's OFF header reader takes the character after the keyword as the keyword's end: left as it
+// is, a '#' there starts no comment for it, and it reads the comment's numbers as the counts, past
+// the records the checks before CGAL read (here a face count of -1, cast to size_t). The reader
+// hands CGAL a space before the '#', so both read a comment.
 TEST(ReadMesh, TakesACommentRightAfterTheOffKeywordForAComment) {
   const std::string seed =
       bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/off-comment-right-after-the-keyword.off");
@@ -176,8 +177,8 @@ TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
             "PLY header line 7: vertex coordinate z has type 'int' (float or double needed)");
 }
 
-// CGAL reads a vertex coordinate from the first property of its name as a number: a list of that
-// name was a null pointer to it (mesh_parse under UBSan, now the seed ply-vertex-coordinate-list.ply).
+// CGAL reads a vertex coordinate from the first property of its name as a number, through a null
+// pointer when that property is a list; such a header is refused first.
 TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
   const std::string seed =
       bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-vertex-coordinate-list.ply");
@@ -194,8 +195,8 @@ TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
 }
 
 // CGAL reads vertex and face colours when each channel has a uchar under its long or short name,
-// and then all three under red's naming: here green is a float, g a uchar, and green was read as a
-// uchar through a null pointer. A colour's name must hold a uchar.
+// and then all three under red's naming: here green is a float and g a uchar, and CGAL would read
+// green as a uchar through a null pointer. A colour's name must hold a uchar.
 TEST(ReadMesh, RefusesAPlyColourChannelThatIsNotAUchar) {
   const std::string seed =
       bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-colour-channel-not-uchar.ply");

@@ -245,9 +245,9 @@ Outcome check_ply(std::string_view bytes) {
     return !(element == "vertex" || element == "vertices") || coordinates == 7;  // bits x, y, z
   };
   // CGAL reads the colours of vertices and faces when each channel has a uchar property under its
-  // long or short name (red or r, ...), and then all three under the name red's kind picked: a
-  // channel of another type under that name was a null pointer to it. So every property of a
-  // colour's name there is a uchar.
+  // long or short name (red or r, ...), and then all three under the names red's kind picked,
+  // through a null pointer for a channel of another type under that name. So every property of a
+  // colour's name there must be a uchar.
   const auto colour_ok = [&](const std::string& name, const std::string& kind) {
     static const char* const kColours[] = {"red", "green", "blue", "r", "g", "b"};
     const bool read = element == "vertex" || element == "vertices" || element == "face" || element == "faces";
