@@ -194,6 +194,16 @@ TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
       << "a list named z in the face element is not a vertex coordinate";
 }
 
+// CGAL reads line 2 as the format line whatever it holds: an end_header there ends no header for
+// it, and it reads the properties after it. They are checked as CGAL reads them (here a property
+// before any element, which CGAL would attach to an element that does not exist).
+TEST(ReadMesh, ReadsAPlyEndHeaderOnTheFormatLineAsCgalDoes) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-end-header-on-the-format-line.ply");
+  EXPECT_EQ(seed, "ply\nend_header ascii 8\nproperty double n");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message, "PLY header line 3: a property before any element");
+}
+
 // CGAL reads vertex and face colours when each channel has a uchar under its long or short name,
 // and then all three under red's naming: here green is a float and g a uchar, and CGAL would read
 // green as a uchar through a null pointer. A colour's name must hold a uchar.

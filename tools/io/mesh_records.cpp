@@ -256,6 +256,9 @@ Outcome check_ply(std::string_view bytes) {
   };
   while (std::getline(header, line)) {
     ++number;
+    // CGAL reads line 2 as the format line whatever it holds, so an end_header, element or
+    // property there is not one for CGAL either.
+    if (number == 2) continue;
     std::istringstream words(line);
     std::string word;
     words >> word;
