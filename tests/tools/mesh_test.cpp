@@ -141,7 +141,7 @@ TEST(ReadMesh, RefusesAnOffFileThatEndsBeforeTheRecordsItsHeaderAnnounces) {
             "the file ends after 0 of the 4 vertices its OFF header announces");
   EXPECT_EQ(read_mesh("COFF\n4 4 0\n0 0 0 9 9 9\n1 0 0 9 9 9\n", MeshFormat::off).outcome.message,
             "the file ends after 2 of the 4 vertices its OFF header announces");
-  EXPECT_EQ(read_mesh("STOFF\n4 4 0\n# only a comment\n\n", MeshFormat::off).outcome.message,
+  EXPECT_EQ(read_mesh("NOFF\n4 4 0\n# only a comment\n\n", MeshFormat::off).outcome.message,
             "the file ends after 0 of the 4 vertices its OFF header announces");
   const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
   EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + vertices + "3 0 2 1\n3 0 1 3\n", MeshFormat::off).outcome.message,
@@ -192,6 +192,25 @@ TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
   cube.replace(cube.find("property list"), 13, "property list uchar int z\nproperty list");
   EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message.find("is a list"), std::string::npos)
       << "a list named z in the face element is not a vertex coordinate";
+}
+
+// CGAL's scanner reads a colour after the normal, whose entries are as many as the coordinates' (4
+// for CN4OFF), and texture coordinates from after the colour, or from an index it never set when
+// there is no colour. Colours are checked where CGAL reads them, and texture coordinates refused.
+TEST(ReadMesh, ChecksOffColoursWhereCgalReadsThemAndRefusesTextures) {
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_EQ(read_mesh("STCOFF\n4 4 0\n0 0 0 300 1 1 0.5 0.5\n", MeshFormat::off).outcome.message,
+            "OFF with texture coordinates (STCOFF) is not supported");
+  EXPECT_EQ(read_mesh("STOFF\n4 4 0\n0 0 0 0.5 0.5\n", MeshFormat::off).outcome.message,
+            "OFF with texture coordinates (STOFF) is not supported");
+  // CN4OFF: x y z w, nx ny nz nw, r g b.
+  EXPECT_EQ(read_mesh("CN4OFF\n4 4 0\n0 0 0 1 0 0 1 1 300 1 1\n", MeshFormat::off).outcome.message,
+            "line 3: a vertex colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+  const std::string v = " 0 0 1 1 9 9 9\n";
+  const MeshFile file = read_mesh("CN4OFF\n4 4 0\n0 0 0 1" + v + "1 0 0 1" + v + "0 1 0 1" + v + "0 0 1 1" + v + faces,
+                                  MeshFormat::off);
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
 }
 
 // CGAL reads line 2 as the format line whatever it holds: an end_header there ends no header for

@@ -36,7 +36,6 @@ Outcome check_off_records(std::string_view bytes, std::size_t position, const st
                           std::int64_t vertices, std::int64_t faces, const MeshLimits& limits) {
   const bool homogeneous = keyword.find('4') != std::string::npos;
   const bool normals = keyword.find('N') != std::string::npos;
-  const bool texture = keyword.find("ST") != std::string::npos;
   const bool vertex_colours = keyword.find('C') != std::string::npos;
   std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(position), '\n'));
   std::size_t end = bytes.find('\n', position);
@@ -79,8 +78,9 @@ Outcome check_off_records(std::string_view bytes, std::size_t position, const st
     }
     if (values.empty()) continue;  // blank or comment-only lines hold no record
     if (record < vertices) {
+      // CGAL's layout: x y z [w], then a normal of as many entries, then the colour.
       const std::size_t coordinates = homogeneous ? 4 : 3;
-      const std::size_t colours = coordinates + (normals ? 3 : 0) + (texture ? 2 : 0);
+      const std::size_t colours = coordinates + (normals ? coordinates : 0);
       if (values.size() < coordinates) return Outcome::invalid(where() + "a vertex needs " + std::to_string(coordinates) + " coordinates");
       // CGAL's scanner reads every entry the keyword announces, past the end of a short line.
       if (values.size() < colours + (vertex_colours ? 3 : 0)) {
@@ -153,6 +153,11 @@ Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
   const std::string keyword(bytes.substr(start, off + 3));
   i = start + off + 3;
   if (keyword.find('n') != std::string::npos) return Outcome::invalid("n-dimensional OFF (nOFF) is not supported");
+  // CGAL's scanner finds texture coordinates from the colour's place: after it, where the OFF
+  // format puts them, only with a colour, and at an index it never set without one.
+  if (keyword.find("ST") != std::string::npos) {
+    return Outcome::invalid("OFF with texture coordinates (" + keyword + ") is not supported");
+  }
   std::size_t end_of_line = bytes.find('\n', i);
   if (end_of_line == std::string_view::npos) end_of_line = bytes.size();
   std::string rest(bytes.substr(i, end_of_line - i));
