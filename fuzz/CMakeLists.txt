@@ -89,7 +89,7 @@ if(PQH_BUILD_TESTS AND NOT PQH_LIBFUZZER)
                          ENVIRONMENT "PQH_FUZZ_EXACT_EVERY=1000000007")
   endforeach()
 endif()
-# mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh.cpp).
+# mesh_parse: bytes as OFF, OBJ, STL and PLY through the mesh reader (tools/io/mesh*.cpp).
 pqh_add_fuzzer(mesh_parse LIBS pqh_mesh)
 
 # Encodes qhull point files as codec.h bytes for the geometric targets' seed corpora.

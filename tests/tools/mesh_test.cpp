@@ -1,5 +1,6 @@
-// Tests for tools/io/mesh.cpp: every broken file of corpus/meshes/ is refused with its reason, and
-// every good object's volume and centre of mass match an independent computation written here.
+// Tests for the mesh reader (tools/io/mesh*.cpp): every broken file of corpus/meshes/ is refused
+// with its reason, and every good object's volume and centre of mass match an independent
+// computation written here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -129,12 +130,115 @@ TEST(ReadMesh, ChecksOffHeaderCountsBeforeCgalReadsThem) {
   EXPECT_DOUBLE_EQ(homogeneous.mesh.volume, 1.0 / 48.0);
 }
 
+// CGAL's OFF scanner reads every record the header announces; past the end of the file it reads
+// the colour of a COFF vertex line it never read, from an empty vector. The records' end is
+// checked first.
+TEST(ReadMesh, RefusesAnOffFileThatEndsBeforeTheRecordsItsHeaderAnnounces) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/coff-ends-before-its-vertices.off");
+  EXPECT_EQ(seed, "COFF4 4 0");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::off).outcome.message,
+            "the file ends after 0 of the 4 vertices its OFF header announces");
+  EXPECT_EQ(read_mesh("COFF\n4 4 0\n0 0 0 9 9 9\n1 0 0 9 9 9\n", MeshFormat::off).outcome.message,
+            "the file ends after 2 of the 4 vertices its OFF header announces");
+  EXPECT_EQ(read_mesh("NOFF\n4 4 0\n# only a comment\n\n", MeshFormat::off).outcome.message,
+            "the file ends after 0 of the 4 vertices its OFF header announces");
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  EXPECT_EQ(read_mesh("OFF\n4 4 0\n" + vertices + "3 0 2 1\n3 0 1 3\n", MeshFormat::off).outcome.message,
+            "the file ends after 2 of the 4 faces its OFF header announces");
+  EXPECT_TRUE(read_mesh("OFF\n4 4 0\n" + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3", MeshFormat::off)
+                  .outcome.is_ok())
+      << "the last record needs no newline";
+}
+
+// CGAL's OFF header reader takes the character after the keyword as the keyword's end: left as it
+// is, a '#' there starts no comment for it, and it reads the comment's numbers as the counts, past
+// the records the checks before CGAL read (here a face count of -1, cast to size_t). The reader
+// hands CGAL a space before the '#', so both read a comment.
+TEST(ReadMesh, TakesACommentRightAfterTheOffKeywordForAComment) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/off-comment-right-after-the-keyword.off");
+  EXPECT_EQ(seed, "OFF#4 4 0\n0 0 0\n1 0 1\n3 0 1\n3 0 1\n-1");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::off).outcome.message, "empty: the file holds no vertices and no faces")
+      << "the counts are the line after the comment: 0 0 0";
+  const std::string tetrahedron = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const std::string header : {"OFF# a tetrahedron\n4 4 0\n", "# made by hand\nOFF#\n4 4 0\n"}) {
+    const MeshFile file = read_mesh(header + tetrahedron, MeshFormat::off);
+    ASSERT_TRUE(file.outcome.is_ok()) << header << file.outcome.message;
+    EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
+  }
+}
+
 TEST(ReadMesh, TakesPlyCoordinatesOfTypeFloatOrDoubleOnly) {
   std::string cube = bytes_of(corpus("cube_ascii.ply"));
   EXPECT_TRUE(read_mesh(cube, MeshFormat::ply).outcome.is_ok());
   cube.replace(cube.find("property float z"), 16, "property int z");
   EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message,
             "PLY header line 7: vertex coordinate z has type 'int' (float or double needed)");
+}
+
+// CGAL reads a vertex coordinate from the first property of its name as a number, through a null
+// pointer when that property is a list; such a header is refused first.
+TEST(ReadMesh, RefusesAPlyVertexCoordinateThatIsAList) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-vertex-coordinate-list.ply");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message,
+            "PLY header line 6: vertex coordinate z is a list (a scalar float or double needed)");
+  std::string cube = bytes_of(corpus("cube_ascii.ply"));
+  cube.replace(cube.find("property float z"), 16, "property list uchar float z\nproperty float z");
+  EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message,
+            "PLY header line 7: vertex coordinate z is a list (a scalar float or double needed)");
+  cube = bytes_of(corpus("cube_ascii.ply"));
+  cube.replace(cube.find("property list"), 13, "property list uchar int z\nproperty list");
+  EXPECT_EQ(read_mesh(cube, MeshFormat::ply).outcome.message.find("is a list"), std::string::npos)
+      << "a list named z in the face element is not a vertex coordinate";
+}
+
+// CGAL's scanner reads a colour after the normal, whose entries are as many as the coordinates' (4
+// for CN4OFF), and texture coordinates from after the colour, or from an index it never set when
+// there is no colour. Colours are checked where CGAL reads them, and texture coordinates refused.
+TEST(ReadMesh, ChecksOffColoursWhereCgalReadsThemAndRefusesTextures) {
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_EQ(read_mesh("STCOFF\n4 4 0\n0 0 0 300 1 1 0.5 0.5\n", MeshFormat::off).outcome.message,
+            "OFF with texture coordinates (STCOFF) is not supported");
+  EXPECT_EQ(read_mesh("STOFF\n4 4 0\n0 0 0 0.5 0.5\n", MeshFormat::off).outcome.message,
+            "OFF with texture coordinates (STOFF) is not supported");
+  // CN4OFF: x y z w, nx ny nz nw, r g b.
+  EXPECT_EQ(read_mesh("CN4OFF\n4 4 0\n0 0 0 1 0 0 1 1 300 1 1\n", MeshFormat::off).outcome.message,
+            "line 3: a vertex colour must be 3 or 4 integers in 0..255 or fractions in 0..1");
+  const std::string v = " 0 0 1 1 9 9 9\n";
+  const MeshFile file = read_mesh("CN4OFF\n4 4 0\n0 0 0 1" + v + "1 0 0 1" + v + "0 1 0 1" + v + "0 0 1 1" + v + faces,
+                                  MeshFormat::off);
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
+}
+
+// CGAL reads line 2 as the format line whatever it holds: an end_header there ends no header for
+// it, and it reads the properties after it. They are checked as CGAL reads them (here a property
+// before any element, which CGAL would attach to an element that does not exist).
+TEST(ReadMesh, ReadsAPlyEndHeaderOnTheFormatLineAsCgalDoes) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-end-header-on-the-format-line.ply");
+  EXPECT_EQ(seed, "ply\nend_header ascii 8\nproperty double n");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message, "PLY header line 3: a property before any element");
+}
+
+// CGAL reads vertex and face colours when each channel has a uchar under its long or short name,
+// and then all three under red's naming: here green is a float and g a uchar, and CGAL would read
+// green as a uchar through a null pointer. A colour's name must hold a uchar.
+TEST(ReadMesh, RefusesAPlyColourChannelThatIsNotAUchar) {
+  const std::string seed =
+      bytes_of(std::string(PQH_SOURCE_DIR) + "/corpus/mesh_parse/ply-colour-channel-not-uchar.ply");
+  EXPECT_EQ(read_mesh(seed, MeshFormat::ply).outcome.message,
+            "PLY header line 8: colour green has type 'float' (uchar needed)");
+  std::string mixed = seed;
+  mixed.replace(mixed.find("property float green"), 20, "property list uchar uchar green");
+  EXPECT_EQ(read_mesh(mixed, MeshFormat::ply).outcome.message, "PLY header line 8: colour green is a list (a uchar needed)");
+  std::string uchar = seed;  // every channel a uchar: read, colours and all
+  uchar.replace(uchar.find("property float green"), 20, "property uchar green");
+  const MeshFile file = read_mesh(uchar, MeshFormat::ply);
+  ASSERT_TRUE(file.outcome.is_ok()) << file.outcome.message;
+  EXPECT_DOUBLE_EQ(file.mesh.volume, 1.0 / 6.0);
 }
 
 TEST(MeshFormatOf, ReadsTheExtensionInAnyCase) {
