@@ -3,10 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <utility>
 
 #include "mesh.h"
 #include "mesh_grasp.h"
+#include "pqh/check_hull.h"
+#include "pqh/quality.h"
+#include "pqh/wrench.h"
 
 namespace pqh::io {
 namespace {
@@ -159,6 +164,44 @@ TEST(DefaultTorqueScale, IsTheLargestDistanceFromTheCentreToAVertex) {
   const Mesh tetrahedron = load("tetrahedron.stl");  // centre (1/4, 1/4, 1/4)
   // Farthest corners: (1, 0, 0) and its permutations, at sqrt(0.75^2 + 2 * 0.25^2).
   EXPECT_NEAR(default_torque_scale(tetrahedron), std::sqrt(0.5625 + 0.125), kTolerance);
+}
+
+// 4-contact, 32-edge grasps on flat mesh faces (pqh bench --only meshes), where many contact
+// normals coincide and the wrench ellipses are coplanar. Every algorithm is certified, agrees with
+// pqh-heap, and builds a valid hull:
+// - angle_block.STL, seed 11264788122085163042: without the cone tested two ridges away
+//   (absorb_for_convexity) quickhull answers 0 against 0.0352;
+// - comments.off, seeds 3824814752236642623 and 3507277193788574340: with exact planes for their
+//   thinnest facets pqh (0.114086 against 0.114237) and quickhull (0.085983 against 0.085995) are
+//   uncertified; the run again with QR planes (quality(), Options::exact_thin_planes) certifies them.
+TEST(MeshGraspQuality, FlatFaceGraspsAreCertifiedInEveryAlgorithm) {
+  const std::pair<const char*, std::uint64_t> cases[] = {{"angle_block.STL", 11264788122085163042ULL},
+                                                         {"comments.off", 3824814752236642623ULL},
+                                                         {"comments.off", 3507277193788574340ULL}};
+  for (const auto& [name, seed] : cases) {
+    MeshGraspOptions options;
+    options.edges = 32;
+    options.seed = seed;
+    const MeshGrasp grasp = sample_mesh_grasp(load(name), options);
+    ASSERT_TRUE(grasp.outcome.is_ok()) << name << ": " << grasp.outcome.message;
+    const WrenchResult wrenches = build_wrenches(grasp.grasp);
+    ASSERT_TRUE(wrenches.outcome.is_ok()) << name;
+    const Points& points = wrenches.wrenches;
+    const double s = points.cwiseAbs().maxCoeff();
+    const Result reference = quality(points, Algorithm::pqh_heap);
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      Options keep;
+      keep.keep_hull = true;
+      const Result result = quality(points, algorithm, keep);
+      ASSERT_EQ(result.status, Status::ok) << name << " " << seed << " " << to_string(algorithm);
+      EXPECT_TRUE(result.certified) << name << " " << seed << " " << to_string(algorithm) << ": [" << result.lower_bound
+                                    << ", " << result.upper_bound << "]";
+      EXPECT_NEAR(result.quality, reference.quality, 1e-9 * s) << name << " " << seed << " " << to_string(algorithm);
+      if (algorithm != Algorithm::pqh_fast && !result.hull.empty()) {
+        EXPECT_TRUE(check_hull(points, result, keep).ok()) << name << " " << seed << " " << to_string(algorithm);
+      }
+    }
+  }
 }
 
 }  // namespace
