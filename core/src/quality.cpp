@@ -239,22 +239,37 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 
 }  // namespace
 
-// The plane construction is the one choice of the engine that the certificate can arbitrate: exact
-// planes for thin facets beyond refinement (the default) certify sets whose QR planes tilt into
-// folds, and QR planes certify a few whose exact slivers the dent rules cannot repair (4 x 32
-// grasps on flat mesh faces, pqh bench --only meshes). So an answer built on a hull and not
-// certified is computed again with the other choice, and the narrower bracket is kept.
+// Two choices of the engine the certificate can arbitrate, tried only for an answer built on a
+// hull that is not certified, keeping the narrowest bracket:
+// - the plane construction: exact planes for thin facets beyond refinement (the default) certify
+//   sets whose QR planes tilt into folds, and QR planes certify a few whose exact slivers the dent
+//   rules cannot repair (4 x 32 grasps on flat mesh faces, pqh bench --only meshes);
+// - the partial hull: a PQH run that set points aside and cannot prove its facet nearest gets the
+//   full hull (quickhull) instead, as pqh-fast falls through to the hull when Wolfe cannot decide
+//   (a 4 x 32 grasp on comments.off, pqh bench --only meshes, seed 1805002714758846451).
+// Options::verify_lemma2 false (the paper's loop as printed, for study) is never run again.
 Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
   Result result = run_once(points, algorithm, options, observer);
-  if (result.status != Status::ok || result.certified || result.stats.hyperplanes_created == 0) return result;
+  const auto try_instead = [&](Algorithm other_algorithm, const Options& other_options) {
+    if (result.status != Status::ok || result.certified || result.stats.hyperplanes_created == 0) return;
+    if (!options.verify_lemma2) return;  // Algorithm 1 as printed keeps its literal answer
+    Result again = run_once(points, other_algorithm, other_options, nullptr);
+    const double seconds = result.stats.seconds + again.stats.seconds;
+    const std::int64_t tests = result.stats.distance_tests + again.stats.distance_tests;
+    if (again.status == Status::ok && (again.certified || again.error_bound < result.error_bound)) {
+      again.algorithm = algorithm;
+      result = std::move(again);
+    }
+    result.stats.seconds = seconds;
+    result.stats.distance_tests = tests;
+  };
   Options other = options;
   other.exact_thin_planes = !options.exact_thin_planes;
-  Result again = run_once(points, algorithm, other, nullptr);
-  const double seconds = result.stats.seconds + again.stats.seconds;
-  const std::int64_t tests = result.stats.distance_tests + again.stats.distance_tests;
-  if (again.status == Status::ok && (again.certified || again.error_bound < result.error_bound)) result = std::move(again);
-  result.stats.seconds = seconds;
-  result.stats.distance_tests = tests;
+  try_instead(algorithm, other);
+  if (algorithm != Algorithm::quickhull) {
+    try_instead(Algorithm::quickhull, options);
+    try_instead(Algorithm::quickhull, other);
+  }
   return result;
 }
 

@@ -1,50 +1,385 @@
-# Draws fig3.png from the CSV files beside it: gnuplot fig3.gp
+# Draws fig3.png: gnuplot fig3.gp
 if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
   set terminal pngcairo size 1500,850 font ',10'
 } else {
   set terminal png size 1500,850
 }
 set output 'fig3.png'
-set datafile separator comma
-set datafile columnheaders
 set termoption noenhanced
+$d0 << EOD
+1 2481
+1 2486
+1 2501
+1 2525
+1 2537
+1 2555
+1 2566
+1 2575
+1 2598
+1 2683
+EOD
+$d1 << EOD
+0.05 0.6889915319
+0.15 0.6984718599
+0.25 0.7109156337
+0.35 0.7112236945
+0.45 0.7130097087
+0.55 0.7226924627
+0.65 0.7232952306
+0.75 0.7247524752
+0.85 0.7385518591
+0.95 0.7453740949
+EOD
+$d2 << EOD
+2 170
+2 185
+2 189
+2 191
+2 193
+2 196
+2 198
+2 200
+2 200
+2 206
+EOD
+$d3 << EOD
+0.05 8.90776699
+0.15 8.95
+0.25 8.965
+0.35 9.407407407
+0.45 9.454081633
+0.55 9.464646465
+0.65 9.581151832
+0.75 9.777202073
+0.85 9.864864865
+0.95 10.8
+EOD
+$d4 << EOD
+3 170
+3 185
+3 189
+3 191
+3 193
+3 196
+3 198
+3 200
+3 200
+3 206
+EOD
+$d5 << EOD
+0.05 8.90776699
+0.15 8.95
+0.25 8.965
+0.35 9.407407407
+0.45 9.454081633
+0.55 9.464646465
+0.65 9.581151832
+0.75 9.777202073
+0.85 9.864864865
+0.95 10.8
+EOD
+$d6 << EOD
+4 170
+4 185
+4 189
+4 191
+4 193
+4 196
+4 198
+4 200
+4 200
+4 206
+EOD
+$d7 << EOD
+0.05 8.90776699
+0.15 8.95
+0.25 8.965
+0.35 9.407407407
+0.45 9.454081633
+0.55 9.464646465
+0.65 9.581151832
+0.75 9.777202073
+0.85 9.864864865
+0.95 10.8
+EOD
+$d8 << EOD
+5 1778
+5 1790
+5 1793
+5 1825
+5 1830
+5 1835
+5 1836
+5 1853
+5 1874
+5 1887
+EOD
+$d9 << EOD
+1 996847
+1 1046043
+1 1046043
+1 1063411
+1 1065987
+1 1091391
+1 1092745
+1 1093307
+1 1107765
+1 1150909
+EOD
+$d10 << EOD
+0.05 1.030371333
+0.15 1.06461569
+0.25 1.074342068
+0.35 1.077024111
+0.45 1.120274287
+0.55 1.127997088
+0.65 1.133565419
+0.75 1.156727324
+0.85 1.165378479
+0.95 1.218076596
+EOD
+$d11 << EOD
+2 30135
+2 36999
+2 37457
+2 38241
+2 38435
+2 38577
+2 41139
+2 42355
+2 43061
+2 48281
+EOD
+$d12 << EOD
+0.05 25.0277749
+0.15 27.84426868
+0.25 28.19804463
+0.35 28.95821483
+0.45 29.13155507
+0.55 29.25817614
+0.65 32.54494487
+0.75 33.94843231
+0.85 34.16330171
+0.95 39.07476356
+EOD
+$d13 << EOD
+3 30135
+3 36999
+3 37457
+3 38241
+3 38435
+3 38577
+3 41139
+3 42355
+3 43061
+3 48281
+EOD
+$d14 << EOD
+0.05 25.0277749
+0.15 27.84426868
+0.25 28.19804463
+0.35 28.95821483
+0.45 29.13155507
+0.55 29.25817614
+0.65 32.54494487
+0.75 33.94843231
+0.85 34.16330171
+0.95 39.07476356
+EOD
+$d15 << EOD
+4 30135
+4 36999
+4 37457
+4 38241
+4 38435
+4 38577
+4 41139
+4 42355
+4 43061
+4 48281
+EOD
+$d16 << EOD
+0.05 25.0277749
+0.15 27.84426868
+0.25 28.19804463
+0.35 28.95821483
+0.45 29.13155507
+0.55 29.25817614
+0.65 32.54494487
+0.75 33.94843231
+0.85 34.16330171
+0.95 39.07476356
+EOD
+$d17 << EOD
+5 1123808
+5 1124538
+5 1177518
+5 1179344
+5 1191312
+5 1208366
+5 1214236
+5 1219036
+5 1264008
+5 1298222
+EOD
+$d18 << EOD
+1 0.937392667
+1 0.983226075
+1 1.047415616
+1 1.103118205
+1 1.118194095
+1 1.135580878
+1 1.140996887
+1 1.173385159
+1 1.215120262
+1 1.217632529
+EOD
+$d19 << EOD
+0.05 1.254326934
+0.15 1.369027486
+0.25 1.422869631
+0.35 1.447848356
+0.45 1.478447339
+0.55 1.488319471
+0.65 1.491397707
+0.75 1.523237337
+0.85 1.619694389
+0.95 1.83032293
+EOD
+$d20 << EOD
+2 0.038695652
+2 0.046039222
+2 0.046230045
+2 0.048944207
+2 0.04933349
+2 0.050214421
+2 0.050844816
+2 0.052572493
+2 0.056563333
+2 0.058775175
+EOD
+$d21 << EOD
+0.05 29.08576767
+0.15 29.82602942
+0.25 30.56547799
+0.35 30.95887352
+0.45 31.71451
+0.55 32.63553229
+0.65 34.55845581
+0.75 36.51799047
+0.85 36.73299221
+0.95 40.17612715
+EOD
+$d22 << EOD
+3 0.036189307
+3 0.042342423
+3 0.042987014
+3 0.043872424
+3 0.044326591
+3 0.045012561
+3 0.045962935
+3 0.047140995
+3 0.047867732
+3 0.053452965
+EOD
+$d23 << EOD
+0.05 32.16943083
+0.15 33.60882447
+0.25 33.93073496
+0.35 34.64804319
+0.45 35.84317078
+0.55 37.01221069
+0.65 37.11514747
+0.75 40.10559063
+0.85 40.73957903
+0.95 42.95858539
+EOD
+$d24 << EOD
+4 0.036339093
+4 0.042989289
+4 0.044418617
+4 0.045422644
+4 0.046137839
+4 0.046653333
+4 0.046988283
+4 0.047964426
+4 0.048205157
+4 0.061600578
+EOD
+$d25 << EOD
+0.05 29.16354645
+0.15 32.27398154
+0.25 33.00568898
+0.35 34.38444013
+0.45 34.51669587
+0.55 35.26410347
+0.65 35.77091266
+0.75 39.34918639
+0.85 39.50211605
+0.95 42.78151452
+EOD
+$d26 << EOD
+5 1.516498978
+5 1.527309277
+5 1.554641435
+5 1.591044419
+5 1.592525757
+5 1.645187962
+5 1.698167883
+5 1.715731293
+5 1.787344085
+5 1.796491318
+EOD
+set style boxplot outliers pointtype 7
+set pointsize 0.5
+set boxwidth 0.5
 set grid
 set key top left opaque font ',9'
 set logscale y
 set format y '%g'
 set multiplot layout 2,3 title 'fig3: 10000 points uniform in [-0.5, 0.5]^6, origin inside (ratio = qhull / ours)'
-set xlabel 'input'
-set title 'points added'
-plot 'fig3.csv' using 'index':'quickhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig3.csv' using 'index':'qhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'hyperplanes created'
-plot 'fig3.csv' using 'index':'quickhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig3.csv' using 'index':'qhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'compute seconds'
-plot 'fig3.csv' using 'index':'quickhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig3.csv' using 'index':'qhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'qhull / ours: points added'
-plot 'fig3.csv' using 'index':'quickhull_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
-set title 'qhull / ours: hyperplanes created'
-plot 'fig3.csv' using 'index':'quickhull_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
-set title 'qhull / ours: compute seconds'
-plot 'fig3.csv' using 'index':'quickhull_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig3.csv' using 'index':'pqh_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig3.csv' using 'index':'pqh-heap_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig3.csv' using 'index':'pqh-fast_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
+unset key
+set xlabel 'algorithm'
+set xrange [0.4:5.6]
+set xtics ('quickhull' 1, 'pqh' 2, 'pqh-heap' 3, 'pqh-fast' 4, 'qhull' 5)
+set title 'points added per input'
+plot $d0 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d2 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d4 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d6 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d8 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle
+set title 'hyperplanes created per input'
+plot $d9 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d11 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d13 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d15 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d17 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle
+set title 'compute seconds per input'
+plot $d18 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d20 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d22 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d24 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d26 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle
+set key top left opaque font ',9'
+set xlabel 'fraction of inputs, sorted by ratio'
+set xrange [0:1]
+set xtics autofreq
+set title 'qhull / ours: points added, per input, sorted'
+plot $d1 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d3 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d5 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d7 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
+set title 'qhull / ours: hyperplanes created, per input, sorted'
+plot $d10 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d12 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d14 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d16 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
+set title 'qhull / ours: compute seconds, per input, sorted'
+plot $d19 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d21 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d23 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d25 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
 unset multiplot

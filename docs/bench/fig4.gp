@@ -1,13 +1,13 @@
-# Draws fig4.png from the CSV files beside it: gnuplot fig4.gp
+# Draws fig4.png: gnuplot fig4.gp
 if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
   set terminal pngcairo size 1500,850 font ',10'
 } else {
   set terminal png size 1500,850
 }
 set output 'fig4.png'
+set termoption noenhanced
 set datafile separator comma
 set datafile columnheaders
-set termoption noenhanced
 set grid
 set key top left opaque font ',9'
 set logscale y

@@ -1,50 +1,438 @@
-# Draws fig5.png from the CSV files beside it: gnuplot fig5.gp
+# Draws fig5.png: gnuplot fig5.gp
 if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
   set terminal pngcairo size 1500,850 font ',10'
 } else {
   set terminal png size 1500,850
 }
 set output 'fig5.png'
-set datafile separator comma
-set datafile columnheaders
 set termoption noenhanced
+$d0 << EOD
+0.82 2394
+0.82 2479
+0.82 2498
+0.82 2546
+0.82 2601
+0.82 2613
+EOD
+$d1 << EOD
+0.08333333333 0.6995286724
+0.25 0.7068503636
+0.4166666667 0.7208765859
+0.5833333333 0.7260992336
+0.75 0.7393915132
+0.9166666667 0.7468671679
+EOD
+$d2 << EOD
+1.18 2490
+1.18 2520
+1.18 2619
+1.18 2666
+EOD
+$d3 << EOD
+0.125 0.6995498875
+0.375 0.7178571429
+0.625 0.7258495609
+0.875 0.7341365462
+EOD
+$d4 << EOD
+1.82 33
+1.82 43
+1.82 54
+1.82 76
+1.82 204
+1.82 215
+EOD
+$d5 << EOD
+0.08333333333 8.28372093
+0.25 8.764705882
+0.4166666667 24.67105263
+0.5833333333 34.2037037
+0.75 42.95348837
+0.9166666667 54.54545455
+EOD
+$d6 << EOD
+2.18 2490
+2.18 2520
+2.18 2619
+2.18 2666
+EOD
+$d7 << EOD
+0.125 0.6995498875
+0.375 0.7178571429
+0.625 0.7258495609
+0.875 0.7341365462
+EOD
+$d8 << EOD
+2.82 33
+2.82 43
+2.82 54
+2.82 76
+2.82 204
+2.82 215
+EOD
+$d9 << EOD
+0.08333333333 8.28372093
+0.25 8.764705882
+0.4166666667 24.67105263
+0.5833333333 34.2037037
+0.75 42.95348837
+0.9166666667 54.54545455
+EOD
+$d10 << EOD
+3.18 2490
+3.18 2520
+3.18 2619
+3.18 2666
+EOD
+$d11 << EOD
+0.125 0.6995498875
+0.375 0.7178571429
+0.625 0.7258495609
+0.875 0.7341365462
+EOD
+$d12 << EOD
+3.82 33
+3.82 43
+3.82 54
+3.82 76
+3.82 204
+3.82 215
+EOD
+$d13 << EOD
+0.08333333333 8.28372093
+0.25 8.764705882
+0.4166666667 24.67105263
+0.5833333333 34.2037037
+0.75 42.95348837
+0.9166666667 54.54545455
+EOD
+$d14 << EOD
+4.82 1781
+4.82 1788
+4.82 1800
+4.82 1847
+4.82 1847
+4.82 1875
+EOD
+$d15 << EOD
+5.18 1809
+5.18 1828
+5.18 1865
+5.18 1901
+EOD
+$d16 << EOD
+0.82 979677
+0.82 983165
+0.82 1066237
+0.82 1068811
+0.82 1094247
+0.82 1130071
+EOD
+$d17 << EOD
+0.08333333333 1.043099062
+0.25 1.112384958
+0.4166666667 1.123073675
+0.5833333333 1.148212359
+0.75 1.197809116
+0.9166666667 1.252778212
+EOD
+$d18 << EOD
+1.18 1024957
+1.18 1031213
+1.18 1131067
+1.18 1159669
+EOD
+$d19 << EOD
+0.125 1.067063224
+0.375 1.11518028
+0.625 1.17908361
+0.875 1.184178244
+EOD
+$d20 << EOD
+1.82 2061
+1.82 3943
+1.82 5509
+1.82 9835
+1.82 42887
+1.82 44203
+EOD
+$d21 << EOD
+0.08333333333 27.80173291
+0.25 28.61748315
+0.4166666667 120.5964413
+0.5833333333 222.7667453
+0.75 298.9540959
+0.9166666667 571.3944687
+EOD
+$d22 << EOD
+2.18 1024957
+2.18 1031213
+2.18 1131067
+2.18 1159669
+EOD
+$d23 << EOD
+0.125 1.067063224
+0.375 1.11518028
+0.625 1.17908361
+0.875 1.184178244
+EOD
+$d24 << EOD
+2.82 2061
+2.82 3943
+2.82 5509
+2.82 9835
+2.82 42887
+2.82 44203
+EOD
+$d25 << EOD
+0.08333333333 27.80173291
+0.25 28.61748315
+0.4166666667 120.5964413
+0.5833333333 222.7667453
+0.75 298.9540959
+0.9166666667 571.3944687
+EOD
+$d26 << EOD
+3.18 1024957
+3.18 1031213
+3.18 1131067
+3.18 1159669
+EOD
+$d27 << EOD
+0.125 1.067063224
+0.375 1.11518028
+0.625 1.17908361
+0.875 1.184178244
+EOD
+$d28 << EOD
+3.82 2061
+3.82 3943
+3.82 5509
+3.82 9835
+3.82 42887
+3.82 44203
+EOD
+$d29 << EOD
+0.08333333333 27.80173291
+0.25 28.61748315
+0.4166666667 120.5964413
+0.5833333333 222.7667453
+0.75 298.9540959
+0.9166666667 571.3944687
+EOD
+$d30 << EOD
+4.82 1177644
+4.82 1178776
+4.82 1186066
+4.82 1227222
+4.82 1227318
+4.82 1228920
+EOD
+$d31 << EOD
+5.18 1206920
+5.18 1208510
+5.18 1221140
+5.18 1293240
+EOD
+$d32 << EOD
+0.82 0.908314155
+0.82 0.91706467
+0.82 1.056435056
+0.82 1.115953047
+0.82 1.136941796
+0.82 1.217065215
+EOD
+$d33 << EOD
+0.08333333333 1.280447678
+0.25 1.423878415
+0.4166666667 1.436226885
+0.5833333333 1.650139577
+0.75 1.700660339
+0.9166666667 1.745888742
+EOD
+$d34 << EOD
+1.18 0.843114245
+1.18 0.96814286
+1.18 1.055036374
+1.18 1.144912713
+EOD
+$d35 << EOD
+0.125 1.478459274
+0.375 1.515501069
+0.625 1.682291903
+0.875 1.88097117
+EOD
+$d36 << EOD
+1.82 0.006701934
+1.82 0.009736408
+1.82 0.011494323
+1.82 0.016215917
+1.82 0.046390091
+1.82 0.046639918
+EOD
+$d37 << EOD
+0.08333333333 34.51368274
+0.25 37.37710894
+0.4166666667 99.83196652
+0.5833333333 139.4394232
+0.75 160.0578291
+0.9166666667 230.4907597
+EOD
+$d38 << EOD
+2.18 0.844415209
+2.18 0.96711644
+2.18 1.043087965
+2.18 1.071780159
+EOD
+$d39 << EOD
+0.125 1.532860896
+0.375 1.579341438
+0.625 1.684077353
+0.875 1.878073217
+EOD
+$d40 << EOD
+2.82 0.006637812
+2.82 0.009348556
+2.82 0.011263913
+2.82 0.015598689
+2.82 0.0452117
+2.82 0.045640259
+EOD
+$d41 << EOD
+0.08333333333 35.08071422
+0.25 38.5578356
+0.4166666667 103.7822398
+0.5833333333 142.291739
+0.75 166.6982931
+0.9166666667 232.717326
+EOD
+$d42 << EOD
+3.18 0.854874957
+3.18 0.979737666
+3.18 1.047901453
+3.18 1.090615376
+EOD
+$d43 << EOD
+0.125 1.525819769
+0.375 1.552065793
+0.625 1.662382646
+0.875 1.855094216
+EOD
+$d44 << EOD
+3.82 0.00699801
+3.82 0.009697182
+3.82 0.011688894
+3.82 0.016050671
+3.82 0.045882842
+3.82 0.046067866
+EOD
+$d45 << EOD
+0.08333333333 34.89524217
+0.25 37.84124266
+0.4166666667 100.8597636
+0.5833333333 137.1183423
+0.75 160.7052779
+0.9166666667 220.7390185
+EOD
+$d46 << EOD
+4.18 0.001493987
+4.18 0.0015881665
+4.18 0.001607448
+4.18 0.001883235
+EOD
+$d47 << EOD
+0.125 842.1007405
+0.375 1013.220268
+0.625 1065.824533
+0.875 1070.229361
+EOD
+$d48 << EOD
+4.82 1.544733859
+4.82 1.558388328
+4.82 1.601092883
+4.82 1.602761769
+4.82 1.618866883
+4.82 1.743265296
+EOD
+$d49 << EOD
+5.18 1.585873588
+5.18 1.598908753
+5.18 1.628698894
+5.18 1.692706818
+EOD
+set style boxplot outliers pointtype 7
+set pointsize 0.5
+set boxwidth 0.3
 set grid
 set key top left opaque font ',9'
 set logscale y
 set format y '%g'
-set multiplot layout 2,3 title 'fig5: 10000 points of a randomly shifted cube: the origin may be outside (ratio = qhull / ours)'
-set xlabel 'input'
-set title 'points added'
-plot 'fig5.csv' using 'index':'quickhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig5.csv' using 'index':'qhull_points_added' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'hyperplanes created'
-plot 'fig5.csv' using 'index':'quickhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig5.csv' using 'index':'qhull_hyperplanes_created' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'compute seconds'
-plot 'fig5.csv' using 'index':'quickhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast', \
-     'fig5.csv' using 'index':'qhull_seconds' with linespoints pt 7 ps 0.5 lc rgb '#000000' title 'qhull'
-set title 'qhull / ours: points added'
-plot 'fig5.csv' using 'index':'quickhull_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_ratio_points_added' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
-set title 'qhull / ours: hyperplanes created'
-plot 'fig5.csv' using 'index':'quickhull_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_ratio_hyperplanes' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
-set title 'qhull / ours: compute seconds'
-plot 'fig5.csv' using 'index':'quickhull_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1f4fd1' title 'quickhull', \
-     'fig5.csv' using 'index':'pqh_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#1a9a3a' title 'pqh', \
-     'fig5.csv' using 'index':'pqh-heap_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#e07b00' title 'pqh-heap', \
-     'fig5.csv' using 'index':'pqh-fast_ratio_seconds' with linespoints pt 7 ps 0.5 lc rgb '#c0392b' title 'pqh-fast'
+set multiplot layout 2,3 title 'fig5: 10000 points of a randomly shifted cube: the origin may be outside (ratio = qhull / ours)' . "\n" . 'filled boxes and solid lines: force closure (fc); open boxes and dashed lines: not (nfc)'
+unset key
+set xlabel 'algorithm'
+set xrange [0.4:5.6]
+set xtics ('quickhull' 1, 'pqh' 2, 'pqh-heap' 3, 'pqh-fast' 4, 'qhull' 5)
+set title 'points added per input; not on the log scale: 4 zeros (pqh-fast nfc)'
+plot $d0 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d2 using 1:2 with boxplot lc rgb '#1f4fd1' fs empty border notitle, \
+     $d4 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d6 using 1:2 with boxplot lc rgb '#1a9a3a' fs empty border notitle, \
+     $d8 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d10 using 1:2 with boxplot lc rgb '#e07b00' fs empty border notitle, \
+     $d12 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d14 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle, \
+     $d15 using 1:2 with boxplot lc rgb '#000000' fs empty border notitle
+set title 'hyperplanes created per input; not on the log scale: 4 zeros (pqh-fast nfc)'
+plot $d16 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d18 using 1:2 with boxplot lc rgb '#1f4fd1' fs empty border notitle, \
+     $d20 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d22 using 1:2 with boxplot lc rgb '#1a9a3a' fs empty border notitle, \
+     $d24 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d26 using 1:2 with boxplot lc rgb '#e07b00' fs empty border notitle, \
+     $d28 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d30 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle, \
+     $d31 using 1:2 with boxplot lc rgb '#000000' fs empty border notitle
+set title 'compute seconds per input'
+plot $d32 using 1:2 with boxplot lc rgb '#1f4fd1' fs solid 0.35 border notitle, \
+     $d34 using 1:2 with boxplot lc rgb '#1f4fd1' fs empty border notitle, \
+     $d36 using 1:2 with boxplot lc rgb '#1a9a3a' fs solid 0.35 border notitle, \
+     $d38 using 1:2 with boxplot lc rgb '#1a9a3a' fs empty border notitle, \
+     $d40 using 1:2 with boxplot lc rgb '#e07b00' fs solid 0.35 border notitle, \
+     $d42 using 1:2 with boxplot lc rgb '#e07b00' fs empty border notitle, \
+     $d44 using 1:2 with boxplot lc rgb '#c0392b' fs solid 0.35 border notitle, \
+     $d46 using 1:2 with boxplot lc rgb '#c0392b' fs empty border notitle, \
+     $d48 using 1:2 with boxplot lc rgb '#000000' fs solid 0.35 border notitle, \
+     $d49 using 1:2 with boxplot lc rgb '#000000' fs empty border notitle
+set key top left opaque font ',9'
+set xlabel 'fraction of inputs, sorted by ratio'
+set xrange [0:1]
+set xtics autofreq
+set title 'qhull / ours: points added, per input, sorted'
+plot $d1 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d3 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1f4fd1' notitle, \
+     $d5 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d7 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1a9a3a' notitle, \
+     $d9 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d11 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#e07b00' notitle, \
+     $d13 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
+set title 'qhull / ours: hyperplanes created, per input, sorted'
+plot $d17 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d19 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1f4fd1' notitle, \
+     $d21 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d23 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1a9a3a' notitle, \
+     $d25 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d27 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#e07b00' notitle, \
+     $d29 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
+set title 'qhull / ours: compute seconds, per input, sorted'
+plot $d33 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1f4fd1' title 'quickhull', \
+     $d35 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1f4fd1' notitle, \
+     $d37 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#1a9a3a' title 'pqh', \
+     $d39 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#1a9a3a' notitle, \
+     $d41 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#e07b00' title 'pqh-heap', \
+     $d43 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#e07b00' notitle, \
+     $d45 using 1:2 with linespoints pt 7 ps 0.4 dt 1 lc rgb '#c0392b' title 'pqh-fast', \
+     $d47 using 1:2 with linespoints pt 7 ps 0.4 dt 2 lc rgb '#c0392b' notitle, \
+     1 with lines dt 3 lc rgb '#808080' title 'qhull = ours'
 unset multiplot
