@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "flat.h"
@@ -34,15 +35,22 @@ void take_witness(const MinNormResult& nearest, Result& result) {
   result.witness_normal = -nearest.separating;
 }
 
-// A flat set (affine rank < d): the min-norm point is the answer,
+// A flat set (affine rank < d, or too thin to orient a hull): the min-norm point is the answer,
 // and its witness with the flat's hyperplane (nearest_normal: every point lies near it, so both
 // of its half-spaces bound Q from above) is the certificate.
-void flat_result(const Points& points, Result& result) {
+void flat_result(const Points& points, double flat_width, Result& result) {
   const int rank = affine_rank(points);
   const MinNormResult nearest = min_norm_point(points);
   result.status = Status::not_full_dimensional;
   result.message = "the points span an affine flat of rank " + std::to_string(rank) + " < d = " +
                    std::to_string(points.rows());
+  if (flat_width > 0.0) {
+    char width[32];
+    std::snprintf(width, sizeof width, "%.3g", flat_width);
+    result.message = "the points lie within " + std::string(width) +
+                     " of a hyperplane, too thin to orient a hull (affine rank " + std::to_string(rank) +
+                     ", d = " + std::to_string(points.rows()) + ")";
+  }
   if (nearest.status != Status::ok) {
     result.status = nearest.status;
     result.message = "min-norm point of a flat set: " + nearest.message;
@@ -162,7 +170,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 #endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
-        flat_result(points, result);
+        flat_result(points, 0.0, result);
         return finish();
       }
       // The hull-free answer stands when the certificate proves it from the witness alone;
@@ -203,7 +211,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       result.message = run.message;
       return finish();
     case Ending::flat:
-      flat_result(points, result);
+      flat_result(points, run.flat_width, result);
       return finish();
     case Ending::inside:
       result.quality = run.nearest.offset;

@@ -1,5 +1,5 @@
 // White-box tests of the hull's hyperplane through d points (core/src/hull/geometry.h): the
-// conditioning numbers its thickness reads.
+// conditioning numbers its error bounds read.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -37,14 +37,11 @@ Plane<D> plane_of(const std::array<Vector<D>, D>& v, const std::array<int, D>& o
   std::array<const double*, D> corners{};
   for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])].data();
   const Vector<D> far{};  // the origin orients the plane; its side does not matter here
-  return plane_through<D>(corners, far.data());
+  return plane_through<D>(corners, far.data(), true);
 }
 
-// qr_height, the smallest |R_kk| in the order given, is never below the simplex's thinnest height
-// (vertex i's least-squares distance from the affine hull of the others), in any order; past a
-// segment it can be far above it, which is why the thickness depends on the build order.
 template <int D>
-void expect_qr_height_bounds_the_thinnest_height(unsigned seed) {
+void expect_thinnest_height_of_random_simplices(unsigned seed) {
   std::printf("seed %u (d = %d)\n", seed, D);
   std::mt19937_64 rng(seed);
   int overstated = 0;  // orders whose smallest |R_kk| exceeds the thinnest height by 1%
@@ -62,21 +59,49 @@ void expect_qr_height_bounds_the_thinnest_height(unsigned seed) {
     for (int i = 0; i < D; ++i) order[static_cast<std::size_t>(i)] = i;
     do {
       const Plane<D> plane = plane_of<D>(v, order);
-      EXPECT_GE(plane.qr_height, expected * (1.0 - 1e-9)) << "seed " << seed << " trial " << trial;
-      overstated += plane.qr_height > 1.01 * expected;
+      ASSERT_NEAR(plane.min_height, expected, 1e-9 * expected) << "seed " << seed << " trial " << trial;
+      EXPECT_GE(plane.qr_height, plane.min_height * (1.0 - 1e-12)) << "seed " << seed << " trial " << trial;
+      EXPECT_LE(plane.height_floor, plane.min_height) << "seed " << seed << " trial " << trial;
+      EXPECT_GT(plane.height_floor, 0.0) << "seed " << seed << " trial " << trial;
+      overstated += plane.qr_height > 1.01 * plane.min_height;
     } while (std::next_permutation(order.begin(), order.end()));
   }
+  // The premise, past a segment: the smallest |R_kk| is not the thinnest height.
   if (D > 2) {
     EXPECT_GT(overstated, 0) << "seed " << seed;
   }
 }
 
-TEST(PlaneThrough, QrHeightBoundsTheThinnestHeightInEveryVertexOrder) {
-  expect_qr_height_bounds_the_thinnest_height<2>(1401);
-  expect_qr_height_bounds_the_thinnest_height<3>(1402);
-  expect_qr_height_bounds_the_thinnest_height<4>(1403);
-  expect_qr_height_bounds_the_thinnest_height<5>(1404);
-  expect_qr_height_bounds_the_thinnest_height<6>(1405);
+TEST(PlaneThrough, MinHeightIsTheThinnestHeightInEveryVertexOrder) {
+  expect_thinnest_height_of_random_simplices<2>(1401);
+  expect_thinnest_height_of_random_simplices<3>(1402);
+  expect_thinnest_height_of_random_simplices<4>(1403);
+  expect_thinnest_height_of_random_simplices<5>(1404);
+  expect_thinnest_height_of_random_simplices<6>(1405);
+}
+
+// Facet [11 7 12 15] of the nudged 4-D cube (corpus/lemmas/regression-sliver-outside-ending.bin,
+// divided by 16): four points within 1e-7 of a 2-flat, a simplex degenerate to rounding. Its
+// thinnest height is rounding in every vertex order; the smallest |R_kk| is not: 2.1e-8 in one
+// order. The engine's build order had put that facet's offset error at 1.8e-5 (in its units, the
+// points over 32) where the order it lists its vertices in gave 245; the offset itself moves from
+// 0.758 to 0.839 between orders.
+TEST(PlaneThrough, ThinnestHeightOfASliverDoesNotDependOnTheOrder) {
+  const std::array<Vector<4>, 4> v{{
+      {0x1.fffffffffffe5p-3, 0x1.4000006800000p-1, 0x1.3fffff87ffff9p-1, 0x1.ffffffbffffffp-3},
+      {-0x1.c000000000003p+0, 0x1.3fffffe7fffffp-1, 0x1.40000007ffffdp-1, 0x1.ffffffc000007p-3},
+      {-0x1.c000000000003p+0, 0x1.3fffffe7fffffp-1, 0x1.40000007ffffdp-1, -0x1.c0000007fffffp+0},
+      {-0x1.c000003fffffep+0, 0x1.3fffffe800001p-1, 0x1.40000007ffffdp-1, 0x1.fffffdc000003p-3},
+  }};
+  std::array<int, 4> order{0, 1, 2, 3};
+  double largest_qr = 0.0;
+  do {
+    const Plane<4> plane = plane_of<4>(v, order);
+    EXPECT_LT(plane.min_height, 1e-14) << order[0] << order[1] << order[2] << order[3];
+    EXPECT_LE(plane.height_floor, plane.min_height) << order[0] << order[1] << order[2] << order[3];
+    largest_qr = std::max(largest_qr, plane.qr_height);
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_GT(largest_qr, 1e-9) << "the premise: min |R_kk| depends on the order";
 }
 
 }  // namespace

@@ -140,9 +140,10 @@ RC_GTEST_PROP(Quality, SignsAgreeWithTheExactOracle, ()) {
   }
 }
 
-// Slabs of width 1e-16 to 1e-9 (one coordinate squashed, then a random rotation), down to an initial
-// simplex whose centroid lies within rounding of its facets: every algorithm agrees with the exact
-// oracle, within its own error bound and DESIGN.md's rule.
+// Slabs of width 1e-16 to 1e-9 (one coordinate squashed, then a random rotation), around the
+// threshold where a run ends as a flat set's because its simplex is too thin to orient
+// (Options::orientation_factor): every algorithm agrees with the exact oracle, within its own
+// error bound and DESIGN.md's rule, on either side of the threshold.
 RC_GTEST_PROP(Quality, ThinSlabsAgreeWithTheExactOracle, ()) {
   Points points = *small_point_set();
   const auto d = points.rows();
@@ -155,12 +156,15 @@ RC_GTEST_PROP(Quality, ThinSlabsAgreeWithTheExactOracle, ()) {
   const oracle::ExactResult exact = oracle::exact_quality(points);
   RC_ASSERT(exact.status == Status::ok || exact.status == Status::not_full_dimensional);
   const double tolerance = agreement_tolerance(points);
+  bool too_thin = false;
   for (Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     const Result result = run(points, algorithm);
+    too_thin = too_thin || result.message.find("too thin to orient") != std::string::npos;
     if (std::abs(exact.quality) > tolerance) RC_ASSERT(result.force_closure == (exact.sign > 0));
     RC_ASSERT(std::abs(result.quality - exact.quality) <= tolerance);
     RC_ASSERT(std::abs(result.quality - exact.quality) <= result.error_bound + std::numeric_limits<double>::denorm_min());
   }
+  RC_CLASSIFY(too_thin, "ended as too thin to orient");
 }
 
 }  // namespace

@@ -250,18 +250,28 @@ TEST(Regression, WolfeStallKeepsNarrowingTheCertificate) {
 }
 
 // A cluster within 1 of the origin plus one point at 3.4e8, and 8 subnormal points of which one is
-// 1e9 times further out than the rest (within 9.9e-323, 14 eps, of the plane y = 0). Every facet of
-// such a needle-shaped hull is thin, and an expansion that absorbed every facet of the initial
-// simplex would find no horizon (numerical_failure): absorption always leaves one facet outside the
-// visible region.
+// 1e9 times further out than the rest. Every facet of such a needle-shaped hull is thin next to
+// degenerate_height (1e-7 s), so the first expansion could absorb all the facets of the initial
+// simplex and find no horizon (numerical_failure). Absorption always leaves one facet outside the
+// visible region. The subnormal set lies within 9.9e-323 (14 eps) of the plane y = 0, so by default
+// it ends as a flat set's (Options::orientation_factor: the simplex's inradius is 3.5 eps); the
+// absorption repair is checked with that rule off.
 TEST(Regression, NeedleHullAbsorptionKeepsAHorizon) {
   const char* needle = "corpus/quality_diff/regression-needle-no-horizon.bin";
   ASSERT_EQ(decoded(needle).rows(), 3);
   expect_valid_hulls(needle);
 
   const char* subnormal = "corpus/quality_diff/regression-subnormal-no-horizon.bin";
-  ASSERT_EQ(decoded(subnormal).rows(), 3);
-  expect_valid_hulls(subnormal);
+  const Points points = decoded(subnormal);
+  ASSERT_EQ(points.rows(), 3);
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  EXPECT_EQ(quality(points, Algorithm::quickhull).status, Status::not_full_dimensional) << "too thin to orient";
+  expect_exact_and_certified(points, exact);
+  Options engine_only;
+  engine_only.orientation_factor = 0.0;
+  expect_hulls_pass(subnormal, points, {}, engine_only);
+  expect_exact_and_certified(points, exact, engine_only);
 }
 
 // Cross-polytopes of radius 0.5 or 1/32 with one vertex nudged by 2e-289 or by 4.9e-324 (the least
@@ -429,9 +439,10 @@ TEST(Regression, WolfeRefusesAPointThatLeavesTheCorralUnchanged) {
   expect_sharp_wolfe(file, 1e-9, "the bound had equalled the distance");
 }
 
-// 6 points within 1e-7 s of each other and one at s = 2.3e-305, the origin 2e-7 s outside. Wolfe's
-// min-norm point settles the sign whenever its own bracket excludes 0, and every algorithm's
-// answer is certified.
+// 6 points within 1e-7 s of each other and one at s = 2.3e-305. The hull engine cannot resolve
+// features below degenerate_height (1e-7 s), so it ends inside at 1.8e-7 s with an honest bound of
+// 3e-4 s, while the origin is 2e-7 s outside. When an inside bound leaves the sign open, Wolfe's
+// min-norm point settles it whenever its own bracket excludes 0.
 TEST(Regression, WideInsideBoundIsSettledByTheMinNormPoint) {
   const Points points = decoded("corpus/lemmas/regression-wide-inside-bound.bin");
   const double s = points.cwiseAbs().maxCoeff();
@@ -461,9 +472,12 @@ TEST(Regression, WitnessOnTheFaceNotOnlyOnItsEdge) {
 
 // 4-D cubes +-0.5 with a duplicate vertex and nudged ones (3.6e-12, 7.5e-9). With QR planes alone, a
 // facet built over four nearly coplanar points of a face is thick (0.077) and tilted, a point 1.3e-8
-// beyond it, and its offset 0.4999999869 against the exact 0.5 is 26 times the 1e-9 s contract.
-// With its plane refined (hull/refined_plane.h) every answer is 0.5 within 1e-9.
-TEST(Regression, ThickNearestFacetIsRefined) {
+// beyond it, and its offset 0.4999999869 against the exact 0.5 is 26 times the 1e-9 s contract,
+// though within the honest bound. A Lemma 2 facet with a point beyond it is refitted through its
+// coplanar cloud (hull/refit.h) and reported as a merged facet. On these files the thick facet's
+// plane is refined (hull/refined_plane.h) and a refined thin facet is built, so neither needs the
+// refit.
+TEST(Regression, ThickNearestFacetIsRefitted) {
   for (const auto& [file, merged] : {std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet.bin", false},
                                      std::pair{"corpus/lemmas/regression-cube-degenerate-nearest-facet-2.bin", false}}) {
     const Points points = decoded(file);
@@ -481,16 +495,20 @@ TEST(Regression, ThickNearestFacetIsRefined) {
   }
 }
 
-// Inputs with a point 1e-8 to 1e-7 s beyond the facet a run could end on, each certified:
+// The refit on other inputs with a point 1e-8 to 1e-7 s beyond the facet a run could end on:
 // - 11 points in 3-D at s = 3e197, four of them equal; the origin 5.6e-8 s inside. A facet {8, 0, 6}
-//   can lose point 7 within its thickness.
+//   can lose point 7 within its thickness; the true facet {6, 7, 8} is among the refit's candidates.
 // - s = 4.4e-308: the origin is input point 0, so Q = 0 exactly, and an outside run's facet can be
-//   2.9e-8 s from supporting.
-// - s = 32: the exact Q is 3.6e-15, a run's facet 1e-8 s from supporting.
-// - 6-D, s = 1.2e103, two points near the origin.
-// The facet each run ends on supports the points: thin facets' planes are refined or exact
-// (hull/refined_plane.h), and the dent rule absorbs the horizon facet an apex lies above where the
-// cone would be concave (absorb_for_convexity).
+//   2.9e-8 s from supporting: no certificate for the 0.
+// - s = 32: the exact Q is 3.6e-15, a run's facet 1e-8 s from supporting, so the 0 needs another
+//   certificate.
+// - 6-D, s = 1.2e103, two points near the origin: the refitted plane (U = 0 within 1e-106 s) touches
+//   the points at the run's own vertices only, so a merged facet lists its cloud.
+// With the engine's other rules none of these runs needs the refit: the first keeps point 7
+// (Engine::rescue_coplanar finds it beyond a neighbour of the facet it was coplanar with, before the
+// run ends), the second absorbs the horizon facet its apex lies above where the cone would be concave
+// (absorb_for_convexity), and the other two refine their thin facets' planes (hull/refined_plane.h),
+// so the facet each run ends on supports the points.
 TEST(Regression, RefittedFacetCertifiesTheAnswer) {
   for (const char* file : {"corpus/quality_diff/regression-refit-thick-nearest-facet.bin",
                            "corpus/lemmas/regression-refit-origin-on-the-hull.bin",

@@ -66,9 +66,10 @@ TEST(HullRegression, PointBeyondAFacetAcrossTheHorizonIsKept) {
 
 // A cluster far below the facets' resolution next to far points. With QR planes, an expansion absorbs
 // facets the apex lies below (within their thickness), and a vertex of theirs that no horizon ridge
-// keeps ends 0.17 to 0.5 beyond a new facet (tolerance 7e-4 to 0.08), in no outside set. With the
-// needle facets' planes refined (hull/refined_plane.h) their thicknesses fall to about eps, and the
-// hull keeps every point, none set aside.
+// keeps ends 0.17 to 0.5 beyond a new facet (tolerance 7e-4 to 0.08), in no outside set; the apex of
+// such an expansion is set aside (Engine::loses_a_vertex). With the needle facets' planes refined
+// (hull/refined_plane.h) their thicknesses fall to about eps, the rule does not fire on these files,
+// and the hull keeps every point, none set aside.
 TEST(HullRegression, AbsorbedVertexIsNotLost) {
   for (const std::string suffix : {"", "-2", "-3", "-4", "-5"}) {
     const std::string file = "corpus/quality_diff/regression-absorbed-vertex-sticks-out" + suffix + ".bin";
@@ -77,10 +78,11 @@ TEST(HullRegression, AbsorbedVertexIsNotLost) {
   }
 }
 
-// A point kept as coplanar with a thick facet (1.5e-10 above one of thickness 1e-4, in 3-D) lay far
-// beyond a neighbour of that facet (0.158 at a tolerance of 4e-4), in no outside set. With refined
-// and exact planes no facet is that thick, and every hull is valid.
-TEST(HullRegression, CoplanarPointBeyondANeighbourIsKept) {
+// A point kept as coplanar with a thick facet (1.5e-10 above one of thickness 1e-4, in 3-D) lies far
+// beyond a neighbour of that facet (0.158 at a tolerance of 4e-4), and no expansion tests it since it
+// is in no outside set. Before the run ends, each coplanar point walks to the facets it lies above
+// (Engine::rescue_coplanar) and joins the outside set of one it lies beyond.
+TEST(HullRegression, CoplanarPointBeyondANeighbourIsRescued) {
   for (const std::string suffix : {"", "-2", "-3", "-4"}) {
     expect_valid_hulls("corpus/quality_diff/regression-coplanar-point-beyond-neighbour" + suffix + ".bin");
   }

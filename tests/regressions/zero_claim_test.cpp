@@ -8,26 +8,32 @@
 namespace pqh {
 namespace {
 
-// 4-D, 24 points: eleven of a unit cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across,
-// every point within 3.5e-14 s (1.25 eps) of a hyperplane. The exact Q is 7.3e-172, 0 within 1e-9 s.
-// With QR planes the run ended inside on a needle facet 1.34e-9 s from the origin, whose plane put
-// Q <= 1.34e-9 s, beyond verify()'s tolerance. Now every algorithm answers 0, its nearest normal
-// supports the points within the band, and the answer is certified.
+// 4-D, 24 points: eleven of a unit cube, the rest at s = 2.7e154, most in a cluster 4e-6 s across.
+// The exact Q is 7.3e-172, 0 within 1e-9 s. With QR planes and the orientation rule off, the run
+// ended inside on a needle facet 1.34e-9 s from the origin, whose plane put Q <= 1.34e-9 s, beyond
+// verify()'s tolerance. By default the set ends as a flat set's: every point lies within 3.5e-14 s
+// (1.25 eps) of a hyperplane, too thin to orient (Options::orientation_factor). With that rule off,
+// the nearest facet's plane supports the points within rounding of the origin, and the answer 0 is
+// certified.
 TEST(ZeroClaimRegression, ZeroClaimOnANeedleFacetIsCertified) {
   const Points points = decoded("corpus/lemmas/regression-zero-claim-open-bracket.bin");
   const double s = points.cwiseAbs().maxCoeff();
   const oracle::ExactResult exact = oracle::exact_quality(points);
   ASSERT_EQ(exact.status, Status::ok);
   ASSERT_LT(std::abs(exact.quality), 1e-9 * s) << "the premise: Q is 0 within the tolerance";
+  EXPECT_EQ(quality(points, Algorithm::pqh).status, Status::not_full_dimensional) << "too thin to orient";
+  expect_exact_and_certified(points, exact);
+  Options engine_only;
+  engine_only.orientation_factor = 0.0;
   for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
-    const Result result = quality(points, algorithm);
+    const Result result = quality(points, algorithm, engine_only);
     ASSERT_EQ(result.status, Status::ok) << to_string(algorithm);
     EXPECT_EQ(result.quality, 0.0) << to_string(algorithm);
     double highest = -INFINITY;
     for (Eigen::Index j = 0; j < points.cols(); ++j) highest = std::max(highest, result.nearest_normal.dot(points.col(j)));
     EXPECT_LT(highest, 1e-9 * s) << to_string(algorithm);
   }
-  expect_exact_and_certified(points, exact);
+  expect_exact_and_certified(points, exact, engine_only);
 }
 
 }  // namespace

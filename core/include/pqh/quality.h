@@ -48,10 +48,11 @@ struct Options {
   /// Keep the final (partial) hull's facets in Result::hull, for check_hull() and tests.
   bool keep_hull{false};
   /// A new facet whose apex lies closer than degenerate_height_factor * s to the affine hull of its
-  /// horizon ridge, with a plane that is not refined, is not built when the apex is coplanar with
-  /// the facet beyond that ridge: that facet is absorbed into the visible set instead
-  /// (core/src/hull/expand.h, build_horizon). 1e-7 ~ sqrt(u); the case is `rbox 30 D6 C2,1e-13`
-  /// (nearly adjacent points) and 4 x 32 bar grasps (pqh bench --only fig6).
+  /// horizon ridge gets a QR normal tilted by up to ~u * s / height; unless its plane is refined
+  /// (refine_thickness_factor), it is not built: the facet beyond that ridge is absorbed into the
+  /// visible set instead, which moves the hull inward by at most the height (the certificate's
+  /// upper end counts every point). 1e-7 ~ sqrt(u) balances the two errors, tilt (~u * s^2 / h) and absorption
+  /// (~h); the case is `rbox 30 D6 C2,1e-13` (nearly adjacent points).
   double degenerate_height_factor{1e-7};
   /// DESIGN.md's band: a decision is owed when |Q| > decision_band_factor * s, and a result is
   /// certified when its proved bracket puts it within that of the exact Q (quality.cpp, settle).
@@ -73,6 +74,15 @@ struct Options {
   /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold
   /// is 16 * max(n, d) * u * s: 1e6 leaves a margin far beyond that factor.
   double flat_check_factor{1e6};
+  /// Every facet the run makes is oriented by the initial simplex's centroid, which in exact
+  /// arithmetic lies at least the simplex's inradius r (its thinnest height over d + 1) inside
+  /// every later hull. When r <= orientation_factor * eps those signs are rounding, since a
+  /// facet's hyperplane carries about eps (its thickness) at the centroid: the run then ends as a
+  /// flat set's (the min-norm point), provided the points lie in a slab that thin too: every point
+  /// within (d + 1) * orientation_factor * eps of a hyperplane (the greedy simplex's least height),
+  /// which the error bound then adds. Such a set has |Q| of that order, far inside the band. 0
+  /// turns the rule off.
+  double orientation_factor{4.0};
   /// Before stopping on Lemma 2, test the remaining outside points against the nearest facet: a
   /// QuickHull outside set holds each point once, so an empty one does not prove the facet final
   /// (Algorithm 1 as printed stops early on `rbox 1000 D6 t1`). false reproduces the paper's
@@ -124,9 +134,10 @@ struct Result {
   double upper_bound{std::numeric_limits<double>::infinity()};   ///< proved: exact Q <= upper_bound
   /// max(quality - lower_bound, upper_bound - quality): a proved bound on |quality - exact Q|.
   double error_bound{0.0};
-  /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2); outside,
-  /// of the facet with the most negative offset. Its hyperplane is nearest_normal . x =
-  /// nearest_offset.
+  /// Inside: input indices of the d vertices of the facet nearest the origin (Lemma 2). A merged
+  /// facet has more than d: a final facet that a point lay beyond, refitted (core/src/hull/refit.h),
+  /// lists the run's d vertices first, then the other points it was refitted to; its hyperplane is
+  /// nearest_normal . x = nearest_offset (outside too, where it bounds Q from above).
   std::vector<std::int32_t> nearest_facet;
   /// That facet's unit outward normal; for not_full_dimensional, the unit normal of the hyperplane
   /// the points lie nearest (their least-spread direction), with nearest_facet empty.

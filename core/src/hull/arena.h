@@ -18,6 +18,7 @@ struct FacetRecord {
   double offset{0.0};  ///< normal . x = offset on the facet: the paper's o(P(F), 0)
   /// Points within this distance count as coplanar: eps widened by the facet's own normal tilt.
   double thickness{0.0};
+  double height_floor{0.0};  ///< Plane::height_floor: at most its vertex simplex's thinnest height
   double tilt{0.0};          ///< Plane::tilt: a refined normal's certified tilt, else 0
   /// vertices[apex_slot] was the apex when the plane was built (last in plane_through's order,
   /// the others as listed), so Engine::nearest_error can rebuild the very same QR.

@@ -272,7 +272,12 @@ HullCheck check_hull(const Points& points, const Result& result, const Options& 
   if (result.status != Status::ok || result.quality <= 0.0 || result.hull.empty()) return outcome;
   const double s = points.cwiseAbs().maxCoeff();
   const double eps = options.rounding_factor * static_cast<double>(points.rows()) * kUnitRoundoff * s;
+  // A merged facet (a refitted Lemma 2 facet, core/src/hull/refit.h) lists the hull facet's d
+  // vertices first, and its hyperplane is the result's own.
+  const auto d = static_cast<std::size_t>(points.rows());
+  const bool merged = result.nearest_facet.size() > d && result.nearest_normal.size() == points.rows();
   std::vector<std::int32_t> wanted = result.nearest_facet;
+  if (merged) wanted.resize(d);
   std::sort(wanted.begin(), wanted.end());
   double smallest = std::numeric_limits<double>::infinity();
   const Facet* nearest = nullptr;
@@ -295,8 +300,10 @@ HullCheck check_hull(const Points& points, const Result& result, const Options& 
             "nearest_facet's offset " + number(nearest->offset) + " exceeds the smallest " + number(smallest));
   } else {
     // Lemma 2 proper: no input point beyond the nearest facet, wherever it waits.
+    Facet plane;
+    if (merged) plane.normal = result.nearest_normal, plane.offset = result.nearest_offset;
     for (std::int32_t p = 0; p < points.cols(); ++p) {
-      const double beyond = signed_distance(*nearest, points, p);
+      const double beyond = signed_distance(merged ? plane : *nearest, points, p);
       if (beyond > tolerance.at(points.col(p))) {
         out.add(HullFailure::lemma2_violation, -1, p,
                 "point " + std::to_string(p) + " lies " + number(beyond) + " beyond nearest_facet");

@@ -8,6 +8,7 @@
 
 #include "expand.h"
 #include "initial_simplex.h"
+#include "refit.h"
 #include "pqh/min_norm.h"
 
 namespace pqh::hull {
@@ -55,6 +56,7 @@ void Engine<D>::set_plane(FacetRecord<D>& facet, const Plane<D>& plane, int apex
   facet.normal = plane.normal;
   facet.offset = plane.offset;
   facet.thickness = thickness(plane);
+  facet.height_floor = plane.height_floor;
   facet.tilt = plane.tilt;
   facet.apex_slot = static_cast<std::int8_t>(apex_slot);
 }
@@ -115,6 +117,7 @@ EngineOutput Engine<D>::run() {
 #endif
       lemma2_phase = false;
       chosen = quickhull_select();
+      if (chosen < 0 && rescue_coplanar()) continue;
       if (chosen < 0) break;  // no outside set left: the full hull
     } else {
       if (!lemma2_phase) {
@@ -140,6 +143,7 @@ EngineOutput Engine<D>::run() {
       if (arena_[chosen].outside_set.empty() &&
           !(input_.options.verify_lemma2 && collect_beyond(chosen))) {
 #endif
+        if (input_.options.verify_lemma2 && rescue_coplanar()) continue;
         nearest = chosen;
         break;
       }
@@ -154,7 +158,35 @@ EngineOutput Engine<D>::run() {
   stats_.terminated_early = outside_facets_ > 0;
   output.ending = arena_[nearest].offset > 0.0 ? EngineOutput::Ending::inside : EngineOutput::Ending::outside;
   output.nearest = export_facet(nearest);
+  if (output.ending == EngineOutput::Ending::inside) {
+    const double nearest_reach = reach(nearest);
+    const double nearest_shortfall = shortfall(nearest);
+    // The engine's own estimate of this facet's bracket: when it leaves the sign open and the
+    // facet lies beyond the band, its plane cannot certify the answer 0, and a plane fitted
+    // nearer may.
+    const double bracket = std::max(nearest_reach + eps_ + nearest_error(nearest), nearest_shortfall);
+    const double band = input_.options.decision_band_factor * input_.tolerances.scale;
+    const bool open = arena_[nearest].offset <= bracket && arena_[nearest].offset > band;
+    refit_nearest(nearest, nearest_reach, output, open);
+  }
   output.skipped = skipped_;
+  // An outside ending on a facet whose negative offset is rounding, while every facet's floor
+  // certifies the origin inside: the inside bracket of the refitted facet. A 4-D cube nudged by
+  // 6e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) whose offset,
+  // -1.2e-9 s, lay well within its error bound, and answered 0 against the exact 4.9e-9 s, force
+  // closure owed (corpus/lemmas/regression-sliver-outside-ending.bin).
+  // (The nearest facet's floor first: on a clearly outside ending it ends the test.)
+  const double nearest_floor = output.ending == EngineOutput::Ending::outside && interior_certain_
+                                   ? distance_floor(nearest)
+                                   : -std::numeric_limits<double>::infinity();
+  if (nearest_floor > eps_ && lowest_offset(nearest, nearest_floor) > eps_) {
+    const double nearest_reach = reach(nearest);
+    if (refit_nearest(nearest, nearest_reach, output, false, true)) output.ending = EngineOutput::Ending::inside;
+  }
+  if (output.ending == EngineOutput::Ending::outside) {
+    // A refitted plane that supports the points more tightly bounds Q from above more tightly.
+    refit_nearest(nearest, reach(nearest), output);
+  }
   if (output.ending == EngineOutput::Ending::outside) {
     std::int32_t facet = -1;
     const double value = definition4(facet);
@@ -244,6 +276,65 @@ bool Engine<D>::collect_beyond(std::int32_t slot) {
   ++outside_facets_;
   queue_.emplace_back(slot, candidate.generation);
   return true;
+}
+
+// The rule for coplanar points when the run would end: a point within a facet's thickness but
+// above its plane is outside the hull by a hair, in no outside set, so an expansion elsewhere
+// does not test it and may build a facet it lies clearly beyond. A 3-D set, 4 facets: point 5,
+// 1.5e-10 above a facet of thickness 1e-4, ended 0.158 beyond a neighbour of it at a tolerance of
+// 4e-4 (corpus/quality_diff/regression-coplanar-point-beyond-neighbour.bin). So before the run
+// ends, each coplanar point walks from its facet to the neighbour it lies highest above while its
+// height rises (qhull's qh_findbest); beyond some facet's thickness on the way it joins that
+// facet's outside set and the run goes on. A point found so twice is set aside (skip_apex's rule), so this ends. Returns
+// whether a point moved.
+template <int D>
+bool Engine<D>::rescue_coplanar() {
+  bool moved = false;
+  for (std::int32_t slot = 0; slot < arena_.slots(); ++slot) {
+    if (!arena_[slot].live) continue;
+    std::vector<std::int32_t>& set = arena_[slot].coplanar_set;
+    for (std::size_t i = 0; i < set.size();) {
+      const std::int32_t index = set[i];
+      std::int32_t at = slot;
+      double height = distance(arena_[slot], index);
+      bool beyond = height > arena_[at].thickness;
+      while (!beyond) {
+        std::int32_t next = -1;
+        double next_height = height;
+        for (const std::int32_t neighbour : arena_[at].neighbours) {
+          const double above = distance(arena_[neighbour], index);
+          if (above > arena_[neighbour].thickness) {
+            next = neighbour, next_height = above, beyond = true;
+            break;
+          }
+          if (above > next_height) next = neighbour, next_height = above;
+        }
+        if (next < 0) break;
+        at = next;
+        height = next_height;
+      }
+      if (!beyond) {
+        ++i;
+        continue;
+      }
+      set[i] = set.back();
+      set.pop_back();
+      moved = true;
+      if (rescued_.empty()) rescued_.assign(static_cast<std::size_t>(n_), false);
+      if (rescued_[static_cast<std::size_t>(index)]) {
+        skipped_.push_back(index);
+        continue;
+      }
+      rescued_[static_cast<std::size_t>(index)] = true;
+      FacetRecord<D>& target = arena_[at];
+      if (target.outside_set.empty()) {
+        ++outside_facets_;
+        queue_.emplace_back(at, target.generation);
+      }
+      add_outside(target, index, height);
+    }
+  }
+  return moved;
 }
 
 // The furthest point of a facet's outside set, after points left it (0 and -1 when it is empty).
@@ -386,6 +477,105 @@ void Engine<D>::export_surface(Surface& surface) const {
 template <int D>
 std::vector<Facet> Engine<D>::facets() const {
   return export_hull(true);
+}
+
+// Rounding in a facet's offset. Its normal is the last column of a backward-stable QR of edges
+// that carry about eps of rounding, so it tilts by at most about eps / min_height (min_height: the
+// thinnest height of the facet's simplex, from the same QR). The hyperplane still passes through
+// its vertices, so the tilt moves the origin's offset by tilt * |vertex - foot|, where the foot
+// (offset * normal) is the origin's projection and |vertex - foot|^2 = |vertex|^2 - offset^2.
+// It is the error of the plane the facet holds, so it rebuilds that plane's own QR, in the order
+// set_plane() recorded (apex last): the order the facet lists its vertices in gave another QR
+// (see thinnest_height in geometry.h). `tight` false takes Plane::height_floor instead, an upper
+// bound on the same error at no cost.
+template <int D>
+double Engine<D>::nearest_error(std::int32_t slot, bool tight) const {
+  const FacetRecord<D>& facet = arena_[slot];
+  double lever2 = 0.0;
+  for (const std::int32_t vertex : facet.vertices) {
+    const double* p = point(vertex);
+    lever2 = std::max(lever2, dot<D>(p, p) - facet.offset * facet.offset);
+  }
+  const double lever = std::sqrt(std::max(lever2, 0.0));
+  // A refined normal: the tilt moves the offset by tilt * |vertex - foot|, plus tilt^2 |offset|.
+  if (facet.tilt > 0.0) return eps_ + facet.tilt * (lever + facet.tilt * std::fabs(facet.offset));
+  double height = facet.height_floor;
+  if (tight) {
+    std::array<const double*, D> corners{};
+    int m = 0;
+    for (int i = 0; i < D; ++i) {
+      if (i != facet.apex_slot) corners[static_cast<std::size_t>(m++)] = point(facet.vertices[static_cast<std::size_t>(i)]);
+    }
+    corners[D - 1] = point(facet.vertices[static_cast<std::size_t>(facet.apex_slot)]);
+    height = plane_through<D>(corners, interior_.data(), true).min_height;
+  }
+  if (!(height > 0.0)) return std::numeric_limits<double>::infinity();
+  return eps_ * (1.0 + lever / height);
+}
+
+// How far the hull of all points reaches beyond a facet's hyperplane. Points dropped as coplanar
+// (within a thick facet's thickness), facets absorbed by the degenerate-facet rule and the small
+// non-convexities those rules leave all move the true hull outward past the facets built; bounding
+// each rule's loss a priori misses how a thin new facet amplifies them (thin-shell-001 of the
+// corpus in quickhull mode: a vertex 4.5e-10 above the nearest facet, a fifth of the bound the
+// rules gave). One pass over the points measures the loss instead, at the cost of n dot products
+// (a few microseconds at n = 10k, against the milliseconds of the run).
+template <int D>
+double Engine<D>::reach(std::int32_t slot) {
+  const FacetRecord<D>& facet = arena_[slot];
+  double highest = 0.0;
+  for (std::int32_t index = 0; index < n_; ++index) highest = std::max(highest, distance(facet, index));
+  return highest;
+}
+
+// How far the exact Q may fall below nearest's offset. The partial hull's facets enclose the ball
+// of radius min_F offset_F, but each offset carries its own rounding (nearest_error), so the
+// exact facets enclose the ball of radius min_F (offset_F - nearest_error(F)), which a thin facet
+// other than the nearest can undercut: a cluster with one point 1e9 away whose needle facets'
+// offsets are uncertain by far more than the nearest facet's (corpus/quality_diff/
+// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5).
+// lowest_offset() skips a facet whose offset less its error by Plane::height_floor cannot undercut
+// the lowest so far. The skip once took the smallest |R_kk| of the listed order as the height,
+// which did not bound the error (geometry.h, thinnest_height).
+template <int D>
+double Engine<D>::shortfall(std::int32_t nearest) const {
+  return arena_[nearest].offset - lowest_offset(nearest, distance_floor(nearest));
+}
+
+// A lower bound on the distance from the origin to a facet's simplex (distance_floor). offset
+// - nearest_error bounds the exact hyperplane's offset. And for any unit n, |x| >= n . x >= min over
+// the vertices of n . v on the simplex (a linear function is least at a vertex), with eps for the
+// rounding of those dot products, which needs no bound on the tilt: with the facet's own normal
+// it is the offset less the vertices' spread about the plane, which the QR keeps at rounding.
+// That one counts only where its hyperplane also separates the simplex from the segment from the
+// interior point c to the origin (n . x <= max(n . c, 0) on it; separated_low): then the segment
+// meets no facet, so the origin lies inside the closed surface of facets as c does. That needs c
+// inside it, which the initial simplex's inradius certifies (interior_certain_). In a set too
+// thin to orient, run with Options::orientation_factor = 0, c was not, and the separations alone
+// claimed 1.3e-9 s against the exact 7.3e-172 (corpus/lemmas/regression-zero-claim-open-bracket.bin).
+// Where a sliver's plane is rounding (two pairs of vertices nearly parallel, on the nudged cubes
+// of corpus/lemmas/regression-cube-degenerate-nearest-facet*.bin), its tilt bound (with the true
+// thinnest height) is far wider than that spread.
+template <int D>
+double Engine<D>::separated_low(std::int32_t slot, const double* normal) const {
+  if (!interior_certain_) return -std::numeric_limits<double>::infinity();
+  double low = std::numeric_limits<double>::infinity();
+  for (const std::int32_t vertex : arena_[slot].vertices) low = std::min(low, dot<D>(normal, point(vertex)));
+  low -= eps_;
+  return low > std::max(dot<D>(normal, interior_.data()), 0.0) + eps_ ? low : -std::numeric_limits<double>::infinity();
+}
+
+// The facet's own normal first, then its neighbours': a sliver lies within rounding of the
+// hyperplanes of the facets across its long ridges.
+template <int D>
+double Engine<D>::distance_floor(std::int32_t slot) const {
+  const FacetRecord<D>& facet = arena_[slot];
+  double best = std::max(facet.offset - nearest_error(slot), separated_low(slot, facet.normal.data()));
+  if (best > 0.0 && best >= facet.offset - 2.0 * eps_) return best;
+  for (const std::int32_t next : facet.neighbours) {
+    if (next >= 0 && arena_[next].live) best = std::max(best, separated_low(slot, arena_[next].normal.data()));
+  }
+  return best;
 }
 
 // Definition 4 over the facets with negative offset: |o(P, 0)| when the origin's projection lies in

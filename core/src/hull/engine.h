@@ -14,6 +14,10 @@
 
 namespace pqh::hull {
 
+/// Engine::interior_certain_: the initial simplex's inradius over eps above which c's sign against
+/// every facet is not rounding (as Options::orientation_factor's default).
+constexpr double kInteriorMargin = 4.0;
+
 /// Tolerances of one run, in the units of the scaled points (s in [1, 2)).
 struct Tolerances {
   double scale{1.0};              ///< s = max |p_ij| of the scaled points
@@ -39,6 +43,10 @@ struct EngineOutput {
   Status status{Status::ok};
   std::string message;
   int simplex_rank{0};       ///< flat: the rank the initial simplex reached
+  /// flat: every point lies within this of a hyperplane (the greedy simplex's smallest height),
+  /// when the run ended because the simplex was too thin to orient (Options::orientation_factor);
+  /// 0 when affine_rank() or a height within eps ended it.
+  double flat_width{0.0};
   Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
   std::vector<std::int32_t> skipped;  ///< the skipped apexes
   double definition4_distance{0.0};
@@ -82,6 +90,7 @@ class Engine final : public PartialHull {
   template <typename Absorb>
   bool absorb_for_convexity(const Absorb& absorb);
   bool build_cone(std::int32_t apex, EngineOutput& output);
+  bool loses_a_vertex();
   void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
   // engine.cpp
@@ -89,6 +98,7 @@ class Engine final : public PartialHull {
   std::int32_t nearest_by_scan() const;
   std::int32_t nearest_by_heap();
   bool collect_beyond(std::int32_t slot);
+  bool rescue_coplanar();
   void refresh_furthest(FacetRecord<D>& facet);
   void add_facet_counts(std::int32_t slot);
   void remove_facet_counts(std::int32_t slot);
@@ -96,6 +106,22 @@ class Engine final : public PartialHull {
   [[nodiscard]] Facet export_facet(std::int32_t slot) const;
   [[nodiscard]] std::vector<Facet> export_hull(bool with_links) const;
   void export_surface(Surface& surface) const;
+  /// The rounding in a facet's offset (engine.cpp); `tight` false: a cheap upper bound on it.
+  [[nodiscard]] double nearest_error(std::int32_t slot, bool tight = true) const;
+  [[nodiscard]] double reach(std::int32_t slot);
+  [[nodiscard]] double shortfall(std::int32_t nearest) const;
+  /// A lower bound on the origin's distance from a facet's simplex (engine.cpp).
+  [[nodiscard]] double distance_floor(std::int32_t slot) const;
+  /// min over the facet's vertices of normal . v, less eps, when the hyperplane it gives also
+  /// separates the facet from the segment from the interior point to the origin; else -inf.
+  [[nodiscard]] double separated_low(std::int32_t slot, const double* normal) const;
+  /// min(start, min over live facets but `skip` of distance_floor).
+  [[nodiscard]] double lowest_offset(std::int32_t skip, double start) const;
+  // refit.h
+  /// `open`: also when the facet supports the points, because its bracket leaves the sign open.
+  /// `crossed`: an outside ending whose facets all have floors above 0, refitted as an inside one.
+  bool refit_nearest(std::int32_t nearest, double nearest_reach, EngineOutput& output, bool open = false,
+                     bool crossed = false);
   [[nodiscard]] double definition4(std::int32_t& facet) const;
 
   [[nodiscard]] const double* point(std::int32_t index) const {
@@ -137,6 +163,9 @@ class Engine final : public PartialHull {
   double eps_;
   FacetArena<D> arena_;
   Vector<D> interior_{};  ///< the initial simplex's centroid: inside every later hull
+  /// The initial simplex's inradius exceeds kInteriorMargin eps: the sign of c against each of
+  /// its facets is not rounding, so c lies inside the surface every later hull's facets make.
+  bool interior_certain_{false};
   Stats stats_;
   double lever_factor_{0.0};  ///< 2 sqrt(d): the longest distance between points, in units of s
   /// The aspect (longest edge / thinnest height) above which a facet's QR thickness would exceed
@@ -186,7 +215,8 @@ class Engine final : public PartialHull {
   bool dented_{false};  ///< the cone would be concave beyond thickness, and absorbing cannot help
   bool strict_dents_{true};   ///< this attempt of expand() absorbs at a dent beyond eps
   bool eps_absorbed_{false};  ///< it absorbed a facet for a dent within the thickness
-  std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside
+  std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside, and points rescue_coplanar did
+  std::vector<bool> rescued_;          ///< points rescue_coplanar moved once (sized on first use)
 };
 
 }  // namespace pqh::hull

@@ -27,10 +27,19 @@ struct Plane {
   double offset{0.0};
   /// Distance of the last point (the apex) from the affine hull of the other d - 1 (the ridge).
   double apex_height{0.0};
-  /// Smallest |R_kk| of the QR below: never less than the simplex's thinnest height, and it can be
-  /// far more. The thickness and the refinement gate take it as the height; with the thinnest
-  /// height there instead, thicker facets dropped points 1.5 times check_hull()'s tolerance beyond
-  /// them (corpus/quality_diff/regression-dent-4.bin).
+  /// The simplex's thinnest height, whatever the order of its vertices (thinnest_height below),
+  /// when plane_through is asked for it (else 0): the offset error (Engine::nearest_error) takes
+  /// the normal's tilt as eps / min_height.
+  double min_height{0.0};
+  /// A lower bound on min_height from the same QR at no cost: the simplex's volume is
+  /// prod |R_kk| / m!, a face's at most L^(m-1) / (m-1)! (Hadamard; L <= 2 max_edge the longest
+  /// edge), and a height is m volume / its face's, so min_height >= prod |R_kk| / L^(m-1); halved
+  /// for rounding. Engine::lowest_offset skips facets by it.
+  double height_floor{0.0};
+  /// Smallest |R_kk| of the QR below: never less than min_height, and it can be far more. The
+  /// heuristics take it as the height: the thickness (coplanar points, whose loss reach()
+  /// measures) and the refinement gate. With min_height there instead, thicker facets dropped
+  /// points 1.5 times check_hull()'s tolerance beyond them (corpus/quality_diff/regression-dent-4.bin).
   double qr_height{0.0};
   /// Longest edge from the first point, for the normal's error estimate.
   double max_edge{0.0};
@@ -39,16 +48,54 @@ struct Plane {
   double tilt{0.0};
 };
 
+/// The thinnest height of a simplex from the R of its edges' QR (r[k][k] the diagonal, r[c][k]
+/// for k < c above it: column-major, as plane_through holds it): vertex i + 1's height over its
+/// opposite face is 1 / |row i of R^-1| (the gradient of its barycentric coordinate), and vertex
+/// 0's is 1 / |the sum of those rows|; 0 for a degenerate simplex. The smallest |R_kk| is not it:
+/// |R_kk| is a vertex's distance from the span of the edges before it, not of all the others, so
+/// it depends on the order and can be far more. On the nudged cube of
+/// corpus/lemmas/regression-sliver-outside-ending.bin the order a facet was built in and the
+/// order it lists its vertices in gave offset errors 1.8e-5 and 245 (scaled units).
+template <int M>
+double thinnest_height(const double (&r)[M][M + 1], const double (&diagonal)[M]) {
+  double inverse[M][M] = {};  // inverse[c][i]: row i, column c of R^-1 (upper triangular)
+  for (int c = 0; c < M; ++c) {
+    if (!(diagonal[c] != 0.0)) return 0.0;
+    inverse[c][c] = 1.0 / diagonal[c];
+    for (int i = c - 1; i >= 0; --i) {
+      double s = 0.0;
+      for (int k = i + 1; k <= c; ++k) s += r[k][i] * inverse[c][k];
+      inverse[c][i] = -s / diagonal[i];
+    }
+  }
+  double gradient2 = 0.0;
+  for (int i = 0; i < M; ++i) {
+    double row2 = 0.0;
+    for (int c = i; c < M; ++c) row2 += inverse[c][i] * inverse[c][i];
+    gradient2 = row2 > gradient2 ? row2 : gradient2;
+  }
+  double sum2 = 0.0;
+  for (int c = 0; c < M; ++c) {
+    double column = 0.0;
+    for (int i = 0; i <= c; ++i) column += inverse[c][i];
+    sum2 += column * column;
+  }
+  gradient2 = sum2 > gradient2 ? sum2 : gradient2;
+  const double gradient = std::sqrt(gradient2);
+  return gradient > 0.0 && std::isfinite(gradient) ? 1.0 / gradient : 0.0;
+}
+
 /// The hyperplane through vertices[0..D-1] (the apex last), from a Householder QR of the d x (d-1)
 /// edge matrix [v_1 - v_0, ..., v_{d-1} - v_0]. The last column of Q is the unit normal, exactly
 /// orthogonal to the edges up to rounding whatever the conditioning (a Gaussian solve is not), and
 /// with the apex column last, |R_{d-2,d-2}| is the apex's height over the ridge. The normal is
 /// oriented so that `interior` lies on its negative side.
 template <int D>
-Plane<D> plane_through(const std::array<const double*, D>& vertices, const double* interior) {
+Plane<D> plane_through(const std::array<const double*, D>& vertices, const double* interior, bool thinnest = false) {
   constexpr int kColumns = D - 1;
   double columns[kColumns][D];
   double beta[kColumns];
+  double diagonal[kColumns];
   Plane<D> plane;
   for (int c = 0; c < kColumns; ++c) {
     double length2 = 0.0;
@@ -75,9 +122,12 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
       s *= beta[k];
       for (int r = k; r < D; ++r) columns[c][r] -= s * columns[k][r];
     }
+    diagonal[k] = alpha;
     plane.qr_height = k == 0 || norm < plane.qr_height ? norm : plane.qr_height;
+    plane.height_floor = (k == 0 ? 0.5 : plane.height_floor / (2.0 * plane.max_edge)) * norm;
     if (k == kColumns - 1) plane.apex_height = norm;
   }
+  if (thinnest) plane.min_height = thinnest_height<kColumns>(columns, diagonal);
   // normal = H_0 H_1 ... H_{d-2} e_{d-1}
   Vector<D> x{};
   x[D - 1] = 1.0;

@@ -112,6 +112,23 @@ bool Engine<D>::build_initial_simplex(EngineOutput& output) {
     }
     set_plane(facet, facet_plane<D>(corners, interior_.data(), refine_aspect_, input_.options.exact_thin_planes), D - 1);  // as listed
   }
+  // Too thin to orient (Options::orientation_factor): a 3-D slab 6.4e-14 s thick, about 3 eps, had
+  // its centroid within rounding of the facets through the origin; one came out inside-out and the
+  // answer was 7.2e-6 s against the exact 0 (corpus/quality_diff/regression-too-thin-to-orient.bin).
+  double inradius = std::numeric_limits<double>::infinity();
+  for (const std::int32_t slot : slots) {
+    const FacetRecord<D>& facet = arena_[slot];
+    inradius = std::min(inradius, facet.offset - dot<D>(facet.normal.data(), interior_.data()));
+  }
+  // (A guard for the bound: flat only when the greedy heights show the points in a slab that thin
+  // too, so the width the bound adds stays far inside the band.)
+  // The floors of the inside bound (Engine::distance_floor) by separation need c robustly inside.
+  interior_certain_ = inradius > kInteriorMargin * eps_;
+  const double margin = input_.options.orientation_factor * eps_;
+  if (!(inradius > margin) && min_height <= (D + 1) * margin) {
+    output.flat_width = std::ldexp(min_height, input_.exponent);
+    return flat(D - 1);
+  }
   stats_.points_added = D + 1;
   stats_.hyperplanes_created = D + 1;
   cone_.assign(slots.begin(), slots.end());
