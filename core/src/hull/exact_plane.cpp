@@ -12,7 +12,8 @@ namespace {
 constexpr double kU = 0x1p-53;
 
 // det of the m x m integer matrix a (rows, m <= 7) by Bareiss's fraction-free elimination, which
-// divides exactly; a is destroyed.
+// divides exactly; a is destroyed. certify()'s exact sign (certify/orientation.cpp) does the same
+// elimination on its own copy on purpose: the checker shares no arithmetic with the engine it checks.
 void bareiss_determinant(mpz_t (&a)[7][7], int m, mpz_t result) {
   int sign = 1;
   mpz_t previous, t;

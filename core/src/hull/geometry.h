@@ -85,6 +85,22 @@ double thinnest_height(const double (&r)[M][M + 1], const double (&diagonal)[M])
   return gradient > 0.0 && std::isfinite(gradient) ? 1.0 / gradient : 0.0;
 }
 
+/// Sets plane.normal to the unit `normal` and plane.offset to the mean of normal . v over the
+/// vertices, flipping both so that `interior` lies on the negative side.
+template <int D>
+void orient_plane(const std::array<const double*, D>& vertices, const double* interior, Vector<D> normal,
+                  Plane<D>& plane) {
+  double offset = 0.0;
+  for (int i = 0; i < D; ++i) offset += dot<D>(normal.data(), vertices[i]);
+  offset /= D;
+  if (dot<D>(normal.data(), interior) > offset) {
+    for (double& value : normal) value = -value;
+    offset = -offset;
+  }
+  plane.normal = normal;
+  plane.offset = offset;
+}
+
 /// The hyperplane through vertices[0..D-1] (the apex last), from a Householder QR of the d x (d-1)
 /// edge matrix [v_1 - v_0, ..., v_{d-1} - v_0]. The last column of Q is the unit normal, exactly
 /// orthogonal to the edges up to rounding whatever the conditioning (a Gaussian solve is not), and
@@ -137,15 +153,7 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
     s *= beta[k];
     for (int r = k; r < D; ++r) x[r] -= s * columns[k][r];
   }
-  double offset = 0.0;
-  for (int i = 0; i < D; ++i) offset += dot<D>(x.data(), vertices[i]);
-  offset /= D;
-  if (dot<D>(x.data(), interior) > offset) {
-    for (double& value : x) value = -value;
-    offset = -offset;
-  }
-  plane.normal = x;
-  plane.offset = offset;
+  orient_plane<D>(vertices, interior, x, plane);
   return plane;
 }
 

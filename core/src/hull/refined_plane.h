@@ -225,15 +225,7 @@ bool refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   if (!(tilt < kU * plane.max_edge / plane.qr_height)) return false;
   Vector<D> normal{};
   for (int r = 0; r < D; ++r) normal[static_cast<std::size_t>(r)] = (nh[r] + nl[r]) / length;
-  double offset = 0.0;
-  for (int i = 0; i < D; ++i) offset += dot<D>(normal.data(), vertices[i]);
-  offset /= D;
-  if (dot<D>(normal.data(), interior) > offset) {
-    for (double& value : normal) value = -value;
-    offset = -offset;
-  }
-  plane.normal = normal;
-  plane.offset = offset;
+  orient_plane<D>(vertices, interior, normal, plane);
   plane.tilt = tilt;
   return true;
 }
@@ -241,22 +233,13 @@ bool refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
 /// The exact plane (exact_plane.h) of a simplex so thin that double-double cannot refine its normal:
 /// the edge matrix's condition exceeds about 1/u, as for a facet through two pairs of near-duplicate
 /// points, whose QR normal can tilt far enough to make the cone's ridges fold by more than any
-/// thickness (a 4-D lattice with two such pairs set a vertex of the hull aside and answered 0
-/// against an exact 0.088: corpus/quality_diff/regression-two-near-duplicate-pairs.bin).
+/// thickness (corpus/quality_diff/regression-two-near-duplicate-pairs.bin).
 template <int D>
 void exact_plane(const std::array<const double*, D>& vertices, const double* interior, Plane<D>& plane) {
   Vector<D> normal{};
   double tilt = 0.0;
   if (!exact_unit_normal(vertices.data(), D, normal.data(), tilt)) return;  // exactly flat: QR stands
-  double offset = 0.0;
-  for (int i = 0; i < D; ++i) offset += dot<D>(normal.data(), vertices[i]);
-  offset /= D;
-  if (dot<D>(normal.data(), interior) > offset) {
-    for (double& value : normal) value = -value;
-    offset = -offset;
-  }
-  plane.normal = normal;
-  plane.offset = offset;
+  orient_plane<D>(vertices, interior, normal, plane);
   plane.tilt = tilt;
 }
 
