@@ -5,7 +5,11 @@
 // - Lemma 2, at termination: the stopping facet supports every input point and sits at the exact
 //   nearest distance (the oracle's verify() and compare());
 // - the partial hull's inscribed-ball bound (its smallest facet offset) never decreases after the
-//   switch and never exceeds the exact Q.
+//   switch and never exceeds the exact Q;
+// - every anytime bracket (Observer::on_bounds, pqh-heap's run) holds the exact Q, or meets the
+//   final certified bracket where the exact Q is not computed;
+// - a threshold query (Options::threshold, pqh-fast, q at or near the answer, chosen by a hash of
+//   the input bytes) answers `above` on the exact Q's side of q, with a bracket that holds it.
 // Every execution checks Lemma 1 exactly, verify()'s exact check of the stopping facet, and the
 // bound against the upper bound verify() proves. The exact Q itself (oracle::exact_quality(), a
 // CGAL triangulation, then compare()) is computed on sets of n <= 8 and on one execution in 16
@@ -13,6 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -79,7 +85,12 @@ class LemmaWatcher : public Observer {
     if (switched_) record(hull.facets());
   }
 
+  [[nodiscard]] bool wants_bounds() const override { return watch_brackets; }
+  void on_bounds(double lower, double upper) override { brackets.emplace_back(lower, upper); }
+
   std::vector<double> bounds;
+  bool watch_brackets{false};
+  std::vector<std::pair<double, double>> brackets;
 
  private:
   int majority_side(const std::vector<Facet>& facets, const Facet& facet) const {
@@ -104,6 +115,23 @@ class LemmaWatcher : public Observer {
   bool switched_{false};
 };
 
+// The threshold an execution asks: the answer itself, or the answer moved by 1e-12 s to 0.1 s either
+// way, chosen by an FNV-1a hash of the input bytes so that a finding replays.
+double threshold_for(const std::uint8_t* data, std::size_t size, double quality, double s) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ULL;
+  constexpr double kMoves[] = {0.0, 1e-12, -1e-12, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3, -1e-3, 0.1, -0.1};
+  return quality + kMoves[hash % std::size(kMoves)] * s;
+}
+
+// A proved bracket against the exact Q (ulp slack: exact.quality is the exact value rounded), or,
+// without it, against the final certified bracket: two proofs of the same number must meet.
+bool holds(double lower, double upper, bool exact_check, double exact, const Result& final_result, double s) {
+  const double slack = 4.0 * std::numeric_limits<double>::epsilon() * s;
+  if (exact_check) return lower <= exact + slack && exact - slack <= upper;
+  return lower <= final_result.upper_bound + slack && final_result.lower_bound - slack <= upper;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -121,6 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // pqh-fast runs the same engine when Wolfe cannot rule the origin outside.
   for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     LemmaWatcher watcher(points);
+    watcher.watch_brackets = algorithm == Algorithm::pqh_heap;  // a certify() per expansion: one algorithm
     const Result result = quality(points, algorithm, {}, &watcher);
     const std::string name(to_string(algorithm));
     if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
@@ -143,6 +172,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                     std::string(exact_check ? "" : " (its proved upper bound)"),
                       points);
       }
+    }
+    const double s = points.cwiseAbs().maxCoeff();
+    for (const auto& [lower, upper] : watcher.brackets) {
+      if (!holds(lower, upper, exact_check, exact.quality, result, s)) {
+        fuzz::finding("lemmas", name + " anytime bracket [" + std::to_string(lower) + ", " + std::to_string(upper) +
+                                    "] excludes the exact Q" + std::string(exact_check ? "" : " (the final bracket)"),
+                      points);
+      }
+    }
+    if (algorithm != Algorithm::pqh_fast || !result.certified) continue;
+    Options asked;
+    asked.threshold = threshold_for(data, size, result.quality, s);
+    const Result query = quality(points, algorithm, asked);
+    if (!holds(query.lower_bound, query.upper_bound, exact_check, exact.quality, result, s)) {
+      fuzz::finding("lemmas", "threshold query's bracket excludes the exact Q" +
+                                  std::string(exact_check ? "" : " (the final bracket)"), points);
+    }
+    // Without the exact Q the certified answer's bracket stands for it: it decides where it excludes
+    // q. The exact Q rounded may equal q from either side: only a side beyond an ulp is judged.
+    const double q = asked.threshold;
+    const double ulps = 4.0 * std::numeric_limits<double>::epsilon() * s;
+    const bool exact_above = exact_check ? exact.quality > q + ulps : result.lower_bound > q;
+    const bool exact_below = exact_check ? exact.quality < q - ulps : result.upper_bound <= q;
+    if (query.above.has_value() && ((*query.above && exact_below) || (!*query.above && exact_above))) {
+      fuzz::finding("lemmas", std::string("threshold query answered above = ") + (*query.above ? "true" : "false") +
+                                  " on the wrong side of q", points);
+    }
+    if (!query.above.has_value() && std::abs(query.quality - q) > tolerance) {
+      fuzz::finding("lemmas", "threshold query undecided with q farther than 1e-9 s from its answer", points);
     }
   }
   return 0;

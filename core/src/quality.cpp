@@ -72,11 +72,12 @@ void flat_result(const Points& points, double flat_width, Result& result) {
 // when the bracket holds 0; error_bound is the bracket's reach from the answer. A bracket that
 // leaves force closure unproved gets Wolfe's min-norm witness if it has none (it bounds Q from
 // below near 0, and from above when the origin is outside), and is proved again.
+// A run stopped early hands the bracket its partial hull proved (`proved`), certified already.
 void settle(const Points& points, double s, const Options& options, const MinNormResult* decided,
-            Result& result) {
+            Result& result, const Bracket* proved = nullptr) {
   if (result.status != Status::ok && result.status != Status::not_full_dimensional) return;
-  Bracket bracket = certify(points, result);
-  if (!(bracket.lower > 0.0) && result.witness_indices.empty()) {
+  Bracket bracket = proved != nullptr ? *proved : certify(points, result);
+  if (proved == nullptr && !(bracket.lower > 0.0) && result.witness_indices.empty()) {
     const MinNormResult nearest = decided != nullptr ? *decided : min_norm_point(points);
     if (decided == nullptr) result.stats.distance_tests += nearest.distance_tests;
     if (nearest.status == Status::ok) {
@@ -137,6 +138,11 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
     result.message = valid.message;
     return finish();
   }
+  if (std::isinf(options.threshold)) {
+    result.status = Status::invalid_input;
+    result.message = "the threshold must be a finite number";
+    return finish();
+  }
   const int d = result.dimension;
   s = points.cwiseAbs().maxCoeff();
   if (s == 0.0) {
@@ -181,7 +187,11 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       hull_free.definition4_distance = std::numeric_limits<double>::quiet_NaN();
       take_witness(decided, hull_free);
       settle(points, s, options, &decided, hull_free);
-      if (hull_free.certified) {
+      // A threshold query is answered as soon as the bracket excludes the threshold.
+      const bool excluded =
+          hull_free.lower_bound > options.threshold || hull_free.upper_bound <= options.threshold;
+      if (!hull_free.certified && excluded) hull_free.stopped_by = "threshold";
+      if (hull_free.certified || excluded) {
         result = std::move(hull_free);
         result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return result;
@@ -200,6 +210,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
   input.options = options;
   input.algorithm = algorithm == Algorithm::pqh_fast ? Algorithm::pqh_heap : algorithm;
   input.observer = observer;
+  input.scaled_threshold = std::ldexp(options.threshold, -exponent);
   hull::EngineOutput run = run_engine(d, input);
   run.stats.distance_tests += result.stats.distance_tests;
   result.stats = run.stats;
@@ -213,6 +224,23 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
     case Ending::flat:
       flat_result(points, run.flat_width, result);
       return finish();
+    case Ending::stopped:
+      // The partial hull's estimate, inside the bracket it proved; settle() keeps that bracket.
+      result.quality = run.nearest.offset;
+      result.definition4_distance = run.definition4_distance;
+      result.surface = std::move(run.surface);
+      result.witness_indices = {run.nearest_point};
+      result.witness_weights = {1.0};
+      result.witness_normal = std::move(run.witness_normal);
+      result.stopped_by = run.stopped_by;
+      result.skipped_points = std::move(run.skipped);
+      result.nearest_facet = run.nearest.vertices;
+      result.nearest_normal = run.nearest.normal;
+      result.nearest_offset = run.nearest.offset;
+      if (options.keep_hull) result.hull = std::move(run.hull);
+      settle(points, s, options, nullptr, result, &run.bracket);
+      result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return result;
     case Ending::inside:
       result.quality = run.nearest.offset;
       result.definition4_distance = run.nearest.offset;
@@ -258,13 +286,19 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 // Options::verify_lemma2 false (the paper's loop as printed, for study) is never run again.
 Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
   Result result = run_once(points, algorithm, options, observer);
+  const auto answers_threshold = [&options](const Result& r) {
+    return r.lower_bound > options.threshold || r.upper_bound <= options.threshold;
+  };
   const auto try_instead = [&](Algorithm other_algorithm, const Options& other_options) {
     if (result.status != Status::ok || result.certified || result.stats.hyperplanes_created == 0) return;
     if (!options.verify_lemma2) return;  // Algorithm 1 as printed keeps its literal answer
+    if (!result.stopped_by.empty()) return;  // stopped on purpose: its bracket is the answer
     Result again = run_once(points, other_algorithm, other_options, nullptr);
     const double seconds = result.stats.seconds + again.stats.seconds;
     const std::int64_t tests = result.stats.distance_tests + again.stats.distance_tests;
-    if (again.status == Status::ok && (again.certified || again.error_bound < result.error_bound)) {
+    if (again.status == Status::ok &&
+        (again.certified || again.error_bound < result.error_bound ||
+         (answers_threshold(again) && !answers_threshold(result)))) {
       again.algorithm = algorithm;
       result = std::move(again);
     }
@@ -277,6 +311,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   if (algorithm != Algorithm::quickhull) {
     try_instead(Algorithm::quickhull, options);
     try_instead(Algorithm::quickhull, other);
+  }
+  result.threshold = options.threshold;
+  if (!std::isnan(options.threshold) && (result.status == Status::ok || result.status == Status::not_full_dimensional)) {
+    if (result.lower_bound > options.threshold) result.above = true;
+    if (result.upper_bound <= options.threshold) result.above = false;
   }
   return result;
 }

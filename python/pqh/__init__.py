@@ -81,31 +81,50 @@ def _as_points(value, what="points"):
     return _as_float_array(value, 2, what, "(n, d), one point a row")
 
 
-def quality(points, algorithm=None):
+def quality(points, algorithm=None, threshold=None, max_expansions=None):
     """The quality of conv(points) as a Result; algorithm None means DEFAULT_ALGORITHM.
 
     Result's attributes are the JSON keys of `pqh quality` (quality, force_closure, status,
     certified, lower_bound, upper_bound, error_bound, nearest_facet, ...); index arrays refer to rows
     of `points`. A Result whose status is iteration_limit or numerical_failure is returned, not raised,
     as the command line prints it; invalid input raises ValueError.
+
+    threshold: a finite number q. The run answers "is Q > q?" in `above` (True, False, or None when
+    q lies within 1e-9 s of Q) and stops as soon as its proved [lower_bound, upper_bound] excludes q
+    (stopped_by "threshold"). max_expansions: an integer N >= 0; the run stops after N expansions
+    and reports the bracket proved so far (stopped_by "max_expansions").
     """
-    return _pqh.quality(_as_points(points), algorithm)
+    return _pqh.quality(_as_points(points), algorithm, _threshold(threshold),
+                        None if max_expansions is None else _integer(max_expansions, "max_expansions", 0, 2**62))
 
 
-def quality_batch(sets, algorithm=None, threads=0):
+def quality_batch(sets, algorithm=None, threads=0, threshold=None):
     """quality() of every set, in input order, on `threads` workers (0: one per core).
 
     sets: a sequence of (n_i, d_i) arrays, or one (m, n, d) array. The GIL is released while the
     batch runs. Bad input in any set raises ValueError naming the set, before anything is computed.
+    threshold: as quality()'s, the same q for every set.
     """
+    threshold = _threshold(threshold)
     if isinstance(sets, _np.ndarray) and sets.ndim != 1:
         stack = _as_float_array(sets, 3, "sets", "(m, n, d), or a sequence of (n, d) arrays")
-        return _pqh.quality_batch(stack, algorithm, _threads(threads), _as_points)
+        return _pqh.quality_batch(stack, algorithm, _threads(threads), _as_points, threshold)
     try:
         items = list(sets)
     except TypeError:
         raise ValueError("sets: expected a sequence of (n, d) arrays or one (m, n, d) array") from None
-    return _pqh.quality_batch(items, algorithm, _threads(threads), _as_points)
+    return _pqh.quality_batch(items, algorithm, _threads(threads), _as_points, threshold)
+
+
+def _threshold(value):
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, _np.integer, _np.floating)):
+        raise ValueError(f"threshold: expected a finite number, got {value!r}")
+    number = float(value)
+    if not _np.isfinite(number):
+        raise ValueError(f"threshold: expected a finite number, got {value!r}")
+    return number
 
 
 def _threads(threads):

@@ -131,11 +131,16 @@ py::dict result_dict(const Result& result) {
     json["witness_weights"] = py::cast(result.witness_weights);
   }
   if (!result.skipped_points.empty()) json["skipped_points"] = py::cast(result.skipped_points);
+  if (!std::isnan(result.threshold)) {
+    json["threshold"] = result.threshold;
+    json["above"] = result.above.has_value() ? py::object(py::bool_(*result.above)) : py::object(py::none());
+  }
+  if (!result.stopped_by.empty()) json["stopped_by"] = result.stopped_by;
   return json;
 }
 
 // Pickle state: every field a Result attribute exposes, in a fixed order (the hull is not kept).
-constexpr int kStateVersion = 1;
+constexpr int kStateVersion = 2;
 
 py::tuple result_state(const Result& r) {
   const std::vector<double> normal(r.nearest_normal.data(), r.nearest_normal.data() + r.nearest_normal.size());
@@ -145,11 +150,11 @@ py::tuple result_state(const Result& r) {
                         r.nearest_offset, r.witness_indices, r.witness_weights, r.definition4_distance,
                         py::make_tuple(r.stats.points_added, r.stats.hyperplanes_created, r.stats.distance_tests,
                                        r.stats.iterations, r.stats.terminated_early, r.stats.seconds),
-                        r.skipped_points);
+                        r.skipped_points, r.threshold, r.above.has_value() ? (*r.above ? 1 : 0) : -1, r.stopped_by);
 }
 
 Result result_from_state(const py::tuple& state) {
-  if (state.size() != 20 || state[0].cast<int>() != kStateVersion) throw py::value_error("pqh.Result: unknown pickle state");
+  if (state.size() != 23 || state[0].cast<int>() != kStateVersion) throw py::value_error("pqh.Result: unknown pickle state");
   Result r;
   r.status = status_named(state[1].cast<std::string>());
   r.message = state[2].cast<std::string>();
@@ -177,6 +182,9 @@ Result result_from_state(const py::tuple& state) {
   r.stats.terminated_early = stats[4].cast<bool>();
   r.stats.seconds = stats[5].cast<double>();
   r.skipped_points = state[19].cast<std::vector<std::int32_t>>();
+  r.threshold = state[20].cast<double>();
+  if (const int above = state[21].cast<int>(); above >= 0) r.above = above == 1;
+  r.stopped_by = state[22].cast<std::string>();
   return r;
 }
 
@@ -215,6 +223,16 @@ void bind_result(py::module_& module) {
       .def_property_readonly("definition4_distance", [](const Result& r) { return r.definition4_distance; })
       .def_property_readonly("seconds", [](const Result& r) { return r.stats.seconds; })
       .def_property_readonly("skipped_points", [](const Result& r) { return index_array(r.skipped_points); })
+      .def_property_readonly("threshold", [](const Result& r) { return r.threshold; },
+                             "The threshold asked (NaN: none)")
+      .def_property_readonly("above", [](const Result& r) -> py::object {
+        if (!r.above.has_value()) return py::none();
+        return py::bool_(*r.above);
+      }, "Is Q > threshold? True/False when proved, None when undecided or no threshold was asked")
+      .def_property_readonly("stopped_by", [](const Result& r) -> py::object {
+        if (r.stopped_by.empty()) return py::none();
+        return py::str(r.stopped_by);
+      }, "\"threshold\" or \"max_expansions\" when the run stopped early, else None")
       .def("to_dict", &result_dict, "The JSON object `pqh quality` prints, as plain Python values")
       .def("__repr__", &result_repr)
       .def(py::pickle([](const Result& r) { return result_state(r); },
@@ -223,12 +241,26 @@ void bind_result(py::module_& module) {
 
 // ---- quality, batch -----------------------------------------------------------------------------
 
-Result quality_of(const py::array& rows, const py::object& algorithm_name) {
+// Options::threshold and max_expansions from Python values already checked by pqh/__init__.py
+// (None: not asked).
+Options query_options(Algorithm algorithm, const py::object& threshold, const py::object& max_expansions) {
+  Options options;
+  if (!threshold.is_none()) options.threshold = threshold.cast<double>();
+  if (!max_expansions.is_none()) options.max_expansions = max_expansions.cast<std::int64_t>();
+  if (algorithm == Algorithm::qhull && (!threshold.is_none() || !max_expansions.is_none())) {
+    throw py::value_error("threshold and max_expansions need a core algorithm; qhull computes the whole hull");
+  }
+  return options;
+}
+
+Result quality_of(const py::array& rows, const py::object& algorithm_name, const py::object& threshold,
+                  const py::object& max_expansions) {
   const Algorithm algorithm = algorithm_named(algorithm_name);
+  const Options options = query_options(algorithm, threshold, max_expansions);
   const Points points = to_points(rows);
   require_valid(points);
   py::gil_scoped_release release;
-  return bench::evaluate(points, algorithm);
+  return bench::evaluate(points, algorithm, options);
 }
 
 int thread_count(int threads) {
@@ -269,14 +301,15 @@ std::vector<Points> points_of(const py::object& sets, const py::function& conver
 }
 
 py::list quality_batch(const py::object& sets, const py::object& algorithm_name, int threads,
-                       const py::function& convert) {
+                       const py::function& convert, const py::object& threshold) {
   const Algorithm algorithm = algorithm_named(algorithm_name);
+  const Options options = query_options(algorithm, threshold, py::none());
   const int workers = thread_count(threads);
   const std::vector<Points> points = points_of(sets, convert);
   std::vector<Result> results;
   {
     py::gil_scoped_release release;
-    results = bench::evaluate_batch(points, algorithm, Options{}, workers);
+    results = bench::evaluate_batch(points, algorithm, options, workers);
   }
   py::list list(results.size());
   for (std::size_t i = 0; i < results.size(); ++i) list[i] = py::cast(std::move(results[i]));
@@ -460,9 +493,10 @@ PYBIND11_MODULE(_pqh, module) {
   using namespace pqh::python;
   module.doc() = "The C++ core of the pqh package; use `import pqh`.";
   bind_result(module);
-  module.def("quality", &quality_of, py::arg("rows"), py::arg("algorithm"));
+  module.def("quality", &quality_of, py::arg("rows"), py::arg("algorithm"), py::arg("threshold"),
+             py::arg("max_expansions"));
   module.def("quality_batch", &quality_batch, py::arg("sets"), py::arg("algorithm"), py::arg("threads"),
-             py::arg("convert"));
+             py::arg("convert"), py::arg("threshold"));
   module.def("time_cpp_batch", &time_cpp_batch, py::arg("sets"), py::arg("algorithm"), py::arg("threads"),
              py::arg("repeats"), py::arg("convert"));
   module.def("exact", &exact_of, py::arg("rows"));

@@ -28,10 +28,10 @@ TEST(SizesFor, KeepTheQuickSuiteSmallerAndHonourAnOverride) {
   EXPECT_EQ(sizes_for(plan).fig6_grasps, 7);
 }
 
-TEST(ExperimentNames, AreThePapersFiguresTableBatchAndMeshes) {
+TEST(ExperimentNames, AreThePapersFiguresTableThresholdBatchAndMeshes) {
   const std::vector<std::string_view> names(experiment_names().begin(), experiment_names().end());
-  EXPECT_EQ(names,
-            (std::vector<std::string_view>{"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch", "meshes"}));
+  EXPECT_EQ(names, (std::vector<std::string_view>{"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "threshold",
+                                                  "batch", "meshes"}));
 }
 
 TEST(RunExperiment, RefusesAnUnknownName) { EXPECT_THROW(run_experiment("fig9", Plan{}), std::invalid_argument); }

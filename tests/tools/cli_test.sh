@@ -142,6 +142,19 @@ if awk -v a="$q_mm" -v b="$q_m" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d 
 "$pqh" grasp --mesh "$meshes/box.obj" --sampler antipodal --contacts 4 --edges 8 --seed 1 | "$pqh" quality - | grep -q '"force_closure":true' &&
   passes=$((passes + 1)) || fail "two antipodal pairs on the cube are not force closure"
 
+# Threshold queries: bad values exit 2; a threshold far above Q answers above false, stopped early.
+printf '2\n4\n-1 -1\n1 -1\n1 1\n-1 1\n' >"$work/in"
+expect_bad threshold-inf "--threshold must be a finite number" -- quality --threshold inf -
+expect_bad threshold-nan "--threshold must be a finite number" -- quality --threshold nan -
+expect_bad threshold-text "--threshold" -- quality --threshold high -
+expect_bad threshold-qhull "need a core algorithm" -- quality --algorithm qhull --threshold 0.5 -
+expect_bad max-expansions-negative "--max-expansions" -- quality --max-expansions -1 -
+"$pqh" quality --threshold 0.5 - <"$work/in" | grep -q '"above":true' && passes=$((passes + 1)) || fail "square: Q = 1 > 0.5 not above"
+"$pqh" quality --threshold 1.5 - <"$work/in" | grep -q '"above":false' && passes=$((passes + 1)) || fail "square: Q = 1 <= 1.5 not below"
+"$pqh" grasp --object bar --contacts 4 --edges 8 --seed 3 >"$work/bar.txt"
+"$pqh" quality --threshold 1 "$work/bar.txt" | grep -q '"stopped_by":"threshold"' && passes=$((passes + 1)) || fail "bar grasp: threshold 1 did not stop early"
+"$pqh" quality --max-expansions 1 "$work/bar.txt" | grep -q '"stopped_by":"max_expansions"' && passes=$((passes + 1)) || fail "bar grasp: --max-expansions 1 did not stop"
+
 # --help exits 0 for every subcommand.
 for command in quality exact check grasp bench; do
   "$pqh" "$command" --help >/dev/null 2>&1 && passes=$((passes + 1)) || fail "$command --help"

@@ -12,6 +12,7 @@ add_library(pqh_bench
   markdown.cpp
   plot.cpp
   meshes.cpp
+  threshold.cpp
 )
 add_library(pqh::bench ALIAS pqh_bench)
 target_include_directories(pqh_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

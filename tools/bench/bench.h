@@ -110,6 +110,9 @@ struct Case {
   std::vector<std::string> notes;     ///< peer trouble: qhull failed, or disagrees with the oracle
 };
 
+/// A double with 17 significant digits, as the failure messages quote numbers.
+std::string number_text(double value);
+
 /// True for the statuses that carry a quality: ok and not_full_dimensional.
 bool is_usable(Status status);
 
@@ -169,8 +172,9 @@ struct Throughput {
   /// Median over rounds of process CPU time / wall time: the cores the loop really had (other jobs
   /// on the machine can leave fewer than `threads`).
   double cores_used{std::numeric_limits<double>::quiet_NaN()};
-  /// Median rate / median rate at 1 thread (batch only; NaN elsewhere).
+  /// Median rate / median rate of the loop named by speedup_over (NaN when there is none).
   double speedup{std::numeric_limits<double>::quiet_NaN()};
+  std::string speedup_over;  ///< "1 thread" (batch), "full evaluation" (threshold)
 };
 
 // ---- experiments --------------------------------------------------------------------------------
@@ -231,15 +235,26 @@ struct Experiment {
   double seconds{0.0};  ///< wall time of the whole experiment
 };
 
-/// "fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch", "meshes".
+/// "fig3", "fig4", "fig5", "fig6", "fig7", "table1", "threshold", "batch", "meshes".
 std::span<const std::string_view> experiment_names();
 
 /// Runs one experiment. @throws std::invalid_argument for an unknown name.
 Experiment run_experiment(std::string_view name, const Plan& plan);
 
+/// Table I's inputs: an 80/20 force-closure mix of 4 x 8 bar grasps, pre-sorted by Wolfe's min-norm
+/// point and shuffled, from the run's seed; sets experiment.parameters. Empty (and a failure
+/// recorded) when the candidates do not fill it.
+std::vector<CaseInput> table1_mix(const Plan& plan, Experiment& experiment);
+
 /// Table I: evaluations per second on an 80/20 force-closure mix of 4 x 8 bar grasps, pre-sorted
 /// by Wolfe's min-norm point and checked by the oracle; every answer of every round is checked.
 Experiment run_table1(const Plan& plan, ThreadPool& pool);
+
+/// Threshold queries "is Q > q?" (Options::threshold) on Table I's mix, q at the 20th, 50th and
+/// 80th percentile of the exact Q: evaluations per second against the full evaluation and qhull.
+/// Every answer is checked against the exact oracle: a wrong `above`, a bracket that excludes the
+/// exact Q, or an undecided answer with q farther than DESIGN.md's 1e-9 s from Q fails the run.
+Experiment run_threshold(const Plan& plan, ThreadPool& pool);
 
 /// The batch API's scaling: evaluate_batch() on 4 x 8 bar grasps with 1..plan.threads threads;
 /// every thread count must give the same bits as the checked sequential runs.

@@ -5,13 +5,14 @@
 #include "bench.h"
 
 namespace pqh::bench {
-namespace {
 
-std::string number(double value) {
+std::string number_text(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
 }
+
+namespace {
 
 std::string name(const Run& run) { return std::string(to_string(run.algorithm)); }
 
@@ -20,18 +21,18 @@ std::string against_qhull(double ours, bool ours_closure, double peer, double to
   if (peer >= 0.0) {
     // Inside (or on the boundary): qhull's nearest facet offset is the quality itself.
     if (std::abs(ours - peer) > tolerance) {
-      return "quality " + number(ours) + " vs qhull " + number(peer) + ": |difference| " +
-             number(std::abs(ours - peer)) + " > tolerance " + number(tolerance);
+      return "quality " + number_text(ours) + " vs qhull " + number_text(peer) + ": |difference| " +
+             number_text(std::abs(ours - peer)) + " > tolerance " + number_text(tolerance);
     }
     return "";
   }
   // Outside: qhull gives the largest facet violation, and the Euclidean distance is at least that.
   if (ours > peer + tolerance) {
-    return "quality " + number(ours) + " is above qhull's most negative facet offset " + number(peer) +
-           " (+ tolerance " + number(tolerance) + "): the distance to the hull cannot be smaller";
+    return "quality " + number_text(ours) + " is above qhull's most negative facet offset " + number_text(peer) +
+           " (+ tolerance " + number_text(tolerance) + "): the distance to the hull cannot be smaller";
   }
   if (peer < -tolerance && ours_closure) {
-    return "force closure claimed, but qhull finds the origin outside by " + number(-peer);
+    return "force closure claimed, but qhull finds the origin outside by " + number_text(-peer);
   }
   return "";
 }
@@ -56,12 +57,12 @@ void check_against_peer(Case& c, const Tolerance& tolerance) {
       continue;
     }
     if (!std::isfinite(result.quality)) {
-      c.failures.push_back(name(run) + ": quality is not finite: " + number(result.quality));
+      c.failures.push_back(name(run) + ": quality is not finite: " + number_text(result.quality));
       continue;
     }
     if (result.force_closure != (result.quality > 0.0)) {
       c.failures.push_back(name(run) + ": force_closure " + (result.force_closure ? "true" : "false") +
-                           " contradicts quality " + number(result.quality));
+                           " contradicts quality " + number_text(result.quality));
     }
     if (reference == nullptr) {
       reference = &run;
@@ -69,9 +70,9 @@ void check_against_peer(Case& c, const Tolerance& tolerance) {
     }
     const double difference = std::abs(result.quality - reference->result.quality);
     if (difference > t) {
-      c.failures.push_back(name(run) + ": quality " + number(result.quality) + " vs " + name(*reference) +
-                           " " + number(reference->result.quality) + ": |difference| " + number(difference) +
-                           " > tolerance " + number(t));
+      c.failures.push_back(name(run) + ": quality " + number_text(result.quality) + " vs " + name(*reference) +
+                           " " + number_text(reference->result.quality) + ": |difference| " + number_text(difference) +
+                           " > tolerance " + number_text(t));
     } else if (std::abs(reference->result.quality) > t &&
                result.force_closure != reference->result.force_closure) {
       c.failures.push_back(name(run) + ": force_closure differs from " + name(*reference));

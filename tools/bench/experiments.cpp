@@ -15,7 +15,7 @@ constexpr int kContacts = 4;          // Figs. 6 and 7, Table I
 constexpr double kFriction = 0.5;     // a typical Coulomb coefficient; the paper does not give one
 constexpr int kFig6Edges = 32;
 
-constexpr std::string_view kNames[] = {"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "batch", "meshes"};
+constexpr std::string_view kNames[] = {"fig3", "fig4", "fig5", "fig6", "fig7", "table1", "threshold", "batch", "meshes"};
 
 // Each shift coordinate is uniform in [-w, w]; the origin is inside the (nearly full) shifted cube
 // when every |shift_i| < 0.5, which has probability (0.5 / w)^6 = 1/2 for w = 0.5 / 2^(-1/6).
@@ -202,6 +202,8 @@ Experiment run_experiment(std::string_view name, const Plan& plan) {
     experiment = fig7(plan, pool);
   } else if (name == "table1") {
     experiment = run_table1(plan, pool);
+  } else if (name == "threshold") {
+    experiment = run_threshold(plan, pool);
   } else if (name == "batch") {
     experiment = run_batch(plan);
   } else if (name == "meshes") {

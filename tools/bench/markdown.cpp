@@ -161,7 +161,7 @@ std::string markdown_section(const Experiment& e, const RunInfo& info) {
   if (e.name == "meshes" && !e.cases.empty()) out << mesh_objects_markdown(e) << '\n';
   if (!e.throughput.empty()) {
     out << "| loop | algorithm | threads | evaluations | evaluations/s: median [min, max] "
-           "| qhull/ours time: median [min, max] | cores used | speedup over 1 thread |\n"
+           "| qhull/ours time: median [min, max] | cores used | speedup: median rate over |\n"
            "|---|---|---:|---:|---|---|---:|---:|\n";
     for (const Throughput& t : e.throughput) {
       out << "| " << t.label << " | " << to_string(t.algorithm) << " | " << t.threads << " | " << t.evaluations
@@ -174,7 +174,8 @@ std::string markdown_section(const Experiment& e, const RunInfo& info) {
             << times_text(t.ratio.max) << "]";
       }
       out << " | " << (std::isfinite(t.cores_used) ? format("%.2f", t.cores_used) : std::string("-")) << " | "
-          << times_text(t.speedup) << " |\n";
+          << (std::isfinite(t.speedup) ? times_text(t.speedup) + " over " + t.speedup_over : std::string("-"))
+          << " |\n";
     }
     out << '\n';
   }

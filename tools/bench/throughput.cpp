@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "bench.h"
+#include "loops.h"
 #include "pqh/min_norm.h"
 #include "pqh/objects.h"
 
@@ -20,31 +21,6 @@ constexpr double kForceClosureShare = 0.8;  // Table I: 79.0 % to 81.5 % force c
 // Candidates tried per mix slot before giving up: force closure is far from rare on the bar.
 constexpr int kCandidatesPerSlot = 50;
 
-// One timed round: wall time, and the CPU time of the whole process (every thread), whose ratio
-// says how many cores the round really had; on a machine shared with other jobs that can be fewer
-// than the threads asked for.
-struct Round {
-  double wall{0.0};
-  double cpu{0.0};
-};
-
-double process_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-template <class Body>
-Round timed(Body&& body) {
-  const double cpu_start = process_cpu_seconds();
-  const auto start = std::chrono::steady_clock::now();
-  body();
-  Round round;
-  round.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  round.cpu = process_cpu_seconds() - cpu_start;
-  return round;
-}
-
 CaseInput grasp_input(std::string_view experiment, int edges, std::int64_t index, std::uint64_t base) {
   CaseInput input;
   input.group = "k=" + std::to_string(edges);
@@ -56,68 +32,12 @@ CaseInput grasp_input(std::string_view experiment, int edges, std::int64_t index
   return input;
 }
 
-std::vector<double> walls(const std::vector<Round>& rounds) {
-  std::vector<double> result;
-  for (const Round& round : rounds) result.push_back(round.wall);
-  return result;
-}
-
-// Per algorithm (plan order) the rounds; rates, ratios and cores used follow from them.
-std::vector<Throughput> throughput_of(const std::string& label, std::span<const Algorithm> algorithms,
-                                      const std::vector<std::vector<Round>>& rounds, std::int64_t evaluations,
-                                      int threads) {
-  std::vector<double> peer;
-  for (std::size_t a = 0; a < algorithms.size(); ++a) {
-    if (algorithms[a] == kPeer) peer = walls(rounds[a]);
-  }
-  std::vector<Throughput> result;
-  for (std::size_t a = 0; a < algorithms.size(); ++a) {
-    Throughput entry;
-    entry.label = label;
-    entry.algorithm = algorithms[a];
-    entry.threads = threads;
-    entry.evaluations = evaluations;
-    std::vector<double> rates;
-    std::vector<double> cores;
-    for (const Round& round : rounds[a]) {
-      rates.push_back(round.wall > 0.0 ? static_cast<double>(evaluations) / round.wall : NAN);
-      cores.push_back(round.wall > 0.0 ? round.cpu / round.wall : NAN);
-    }
-    entry.rate = spread(rates);
-    entry.cores_used = median(cores);
-    if (!peer.empty() && algorithms[a] != kPeer) entry.ratio = spread(ratios(peer, walls(rounds[a])));
-    result.push_back(entry);
-  }
-  return result;
-}
-
-// The answers of a timed loop must be those the checked run gave (every algorithm is deterministic).
-void compare_answers(Experiment& experiment, const Case& c, std::size_t slot, const Result& result,
-                     const std::string& when) {
-  const Result& checked = c.runs[slot].result;
-  if (result.status == checked.status && result.quality == checked.quality) return;
-  experiment.failures.push_back(experiment.name + " #" + std::to_string(c.index) + " seed=" +
-                                std::to_string(c.seed) + " [" + c.recipe + "]: " +
-                                std::string(to_string(c.runs[slot].algorithm)) + " " + when +
-                                " answered " + std::to_string(result.quality) + " (" +
-                                std::string(to_string(result.status)) + "), the checked run " +
-                                std::to_string(checked.quality));
-}
-
 }  // namespace
 
-Experiment run_table1(const Plan& plan, ThreadPool& pool) {
+std::vector<CaseInput> table1_mix(const Plan& plan, Experiment& experiment) {
   const Sizes sizes = sizes_for(plan);
-  Experiment experiment;
-  experiment.name = "table1";
-  experiment.title = "throughput on an 80/20 force-closure mix of 4-contact, 8-edge bar grasps";
-  experiment.x_label = "k (cone edges)";
-  experiment.per_input = false;
-  experiment.split_by_closure = true;
-  experiment.algorithms = plan.algorithms;
   const int fc_quota = static_cast<int>(std::lround(kForceClosureShare * sizes.table1_mix));
   const int nfc_quota = sizes.table1_mix - fc_quota;
-  if (plan.log) *plan.log << "table1: " << experiment.title << ", " << sizes.table1_mix << " grasps" << '\n' << std::flush;
 
   // Pre-sort candidates by Wolfe's min-norm point (no hull, microseconds); the oracle then checks
   // every member of the mix in run_cases(), and the share reported is the checked one.
@@ -133,8 +53,8 @@ Experiment run_table1(const Plan& plan, ThreadPool& pool) {
     if (static_cast<int>(side.size()) < (separated ? nfc_quota : fc_quota)) side.push_back(std::move(input));
   }
   if (static_cast<int>(fc.size()) < fc_quota || static_cast<int>(nfc.size()) < nfc_quota) {
-    experiment.failures.push_back("table1: " + std::to_string(tried) + " candidates did not fill the mix");
-    return experiment;
+    experiment.failures.push_back(experiment.name + ": " + std::to_string(tried) + " candidates did not fill the mix");
+    return {};
   }
   // The mix: a seeded shuffle, so force closure and not alternate as a planner's queries would.
   std::vector<CaseInput> mix;
@@ -146,6 +66,21 @@ Experiment run_table1(const Plan& plan, ThreadPool& pool) {
   experiment.parameters = {{"seed", plan.seed}, {"contacts", kContacts}, {"edges", kTable1Edges},
                            {"friction", kFriction}, {"mix", sizes.table1_mix}, {"force_closure_presorted", fc_quota},
                            {"candidates_drawn", tried}, {"rounds", sizes.table1_rounds}};
+  return mix;
+}
+
+Experiment run_table1(const Plan& plan, ThreadPool& pool) {
+  const Sizes sizes = sizes_for(plan);
+  Experiment experiment;
+  experiment.name = "table1";
+  experiment.title = "throughput on an 80/20 force-closure mix of 4-contact, 8-edge bar grasps";
+  experiment.x_label = "k (cone edges)";
+  experiment.per_input = false;
+  experiment.split_by_closure = true;
+  experiment.algorithms = plan.algorithms;
+  if (plan.log) *plan.log << "table1: " << experiment.title << ", " << sizes.table1_mix << " grasps" << '\n' << std::flush;
+  std::vector<CaseInput> mix = table1_mix(plan, experiment);
+  if (mix.empty()) return experiment;
 
   // Every input once, checked against qhull, each other and the oracle; then the timed rounds.
   Plan checked = plan;
@@ -226,7 +161,10 @@ Experiment run_batch(const Plan& plan) {
   }
   for (Throughput& entry : experiment.throughput) {
     for (const Throughput& single : experiment.throughput) {
-      if (single.threads == 1 && single.algorithm == entry.algorithm) entry.speedup = entry.rate.median / single.rate.median;
+      if (single.threads == 1 && single.algorithm == entry.algorithm) {
+        entry.speedup = entry.rate.median / single.rate.median;
+        entry.speedup_over = "1 thread";
+      }
     }
   }
   return experiment;

@@ -107,7 +107,7 @@ int run(const BenchArguments& a) {
   }
   for (const std::string& name : a.only) {
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      throw InputError("bench: unknown experiment '" + name + "' (fig3, fig4, fig5, fig6, fig7, table1, batch, meshes)");
+      throw InputError("bench: unknown experiment '" + name + "' (fig3, fig4, fig5, fig6, fig7, table1, threshold, batch, meshes)");
     }
   }
   bench::RunInfo info;
@@ -162,7 +162,7 @@ void add_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_option("--meshes", arguments->meshes, "Folder of the meshes experiment's objects")
       ->capture_default_str();
-  command->add_option("--only", arguments->only, "Experiments to run: fig3,fig4,fig5,fig6,fig7,table1,batch,meshes")
+  command->add_option("--only", arguments->only, "Experiments to run: fig3,fig4,fig5,fig6,fig7,table1,threshold,batch,meshes")
       ->delimiter(',');
   command->add_option("--algorithms", arguments->algorithms, "Algorithms (default: all; qhull always runs)")
       ->delimiter(',');

@@ -5,6 +5,7 @@
 // iteration_limit or numerical_failure (its JSON line is still printed, with "message", and one line
 // goes to stderr); 2 on bad input or usage (one line on stderr, nothing more is processed), which
 // includes a point matrix the core itself rejects as invalid_input.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -43,6 +44,11 @@ nlohmann::json to_json(const Result& result) {
     json["witness_weights"] = result.witness_weights;
   }
   if (!result.skipped_points.empty()) json["skipped_points"] = result.skipped_points;
+  if (!std::isnan(result.threshold)) {
+    json["threshold"] = result.threshold;
+    json["above"] = result.above.has_value() ? nlohmann::json(*result.above) : nlohmann::json(nullptr);
+  }
+  if (!result.stopped_by.empty()) json["stopped_by"] = result.stopped_by;
   return json;
 }
 
@@ -53,6 +59,7 @@ void add_quality(CLI::App& app, int& exit_code) {
   auto algorithm_name = std::make_shared<std::string>("pqh-fast");  // DESIGN.md's default
   auto threads = std::make_shared<int>(1);
   auto stream = std::make_shared<bool>(false);
+  auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
   add_algorithm_option(command, *algorithm_name);
@@ -60,9 +67,21 @@ void add_quality(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 256));
   command->add_flag("--stream", *stream,
                     "Each input holds many qhull-format point sets back to back; one JSON line per set");
+  CLI::Option* threshold = command->add_option("--threshold", options->threshold,
+                      "Answer \"is Q > q?\" (\"above\"), stopping as soon as the proved bracket excludes q")
+      ->check(CLI::Number);
+  command->add_option("--max-expansions", options->max_expansions,
+                      "Stop after N expansions and report the bracket proved so far")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("input", *paths, "FILE..., or - for standard input")->required();
-  command->callback([paths, algorithm_name, threads, stream, &exit_code] {
+  command->callback([paths, algorithm_name, threads, stream, options, threshold, &exit_code] {
+    if (threshold->count() > 0 && !std::isfinite(options->threshold)) {
+      throw InputError("--threshold must be a finite number");
+    }
     const Algorithm algorithm = algorithm_named(*algorithm_name);
+    if (algorithm == Algorithm::qhull && (threshold->count() > 0 || options->max_expansions >= 0)) {
+      throw InputError("--threshold and --max-expansions need a core algorithm; qhull computes the whole hull");
+    }
     exit_code = kExitOk;
     // Everything is read (and every parse error reported) before anything is computed.
     std::vector<Input> inputs;
@@ -77,7 +96,7 @@ void add_quality(CLI::App& app, int& exit_code) {
     sets.reserve(inputs.size());
     for (Input& input : inputs) sets.push_back(std::move(input.points));
     // One quality() per set on the pool; each worker writes only its own result slots.
-    const std::vector<Result> results = bench::evaluate_batch(sets, algorithm, Options{}, *threads);
+    const std::vector<Result> results = bench::evaluate_batch(sets, algorithm, *options, *threads);
     for (std::size_t i = 0; i < results.size(); ++i) {
       const Result& result = results[i];
       if (result.status == Status::invalid_input) throw InputError(inputs[i].name + ": " + result.message);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -88,6 +89,13 @@ struct Options {
   /// (Algorithm 1 as printed stops early on `rbox 1000 D6 t1`). false reproduces the paper's
   /// loop literally, for study only: its answers can be wrong.
   bool verify_lemma2{true};
+  /// Threshold query (DESIGN.md, "Threshold queries and anytime bounds"): when finite, the run
+  /// asks "is Q > threshold?" and stops as soon as a bracket that certify() proves on the partial
+  /// hull excludes it (Result::above). NaN: no threshold, Q to DESIGN.md's agreement.
+  double threshold{std::numeric_limits<double>::quiet_NaN()};
+  /// Stop after this many expansions and report the bracket certify() proves on the partial hull
+  /// (Result::stopped_by "max_expansions"); negative: no limit but iteration_factor's cap.
+  std::int64_t max_expansions{-1};
 };
 
 /// One facet of a (partial) hull: its d vertices (input indices) and oriented hyperplane
@@ -148,7 +156,8 @@ struct Result {
   std::vector<std::int32_t> witness_indices;
   std::vector<double> witness_weights;
   /// With a witness: the outward normal u of a half-space u . x <= h that holds every point, from
-  /// Wolfe's certificate, so that Q <= h / |u| (certify() tries it).
+  /// Wolfe's certificate, so that Q <= h / |u| (certify() tries it); on a stopped run, the nearest
+  /// facet normal of least support so far.
   Eigen::VectorXd witness_normal;
   /// The paper's Definition 4 distance: min over facets visible from the origin of the facet
   /// offset |o(F, 0)| (nearest vertex when the projection misses the facet); equals |quality| inside.
@@ -163,6 +172,16 @@ struct Result {
   /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points; the
   /// certificate counts every point, so the bracket covers what the skipped ones could change.
   std::vector<std::int32_t> skipped_points;
+  /// Options::threshold as asked (NaN: none).
+  double threshold{std::numeric_limits<double>::quiet_NaN()};
+  /// With a threshold: true when the proved bracket puts Q above it (lower_bound > threshold),
+  /// false when at or below it (upper_bound <= threshold); empty when the bracket still holds it,
+  /// which for a certified result means |quality - threshold| <= 1e-9 s.
+  std::optional<bool> above;
+  /// Why the run stopped before the answer was certified to DESIGN.md's agreement: "threshold"
+  /// (its bracket excluded Options::threshold) or "max_expansions"; empty when it ran to the end.
+  /// A stopped result's bracket is proved but wider: `certified` says whether it is also tight.
+  std::string stopped_by;
 };
 
 /// A read-only view of the partial hull under construction, handed to an Observer.
@@ -185,6 +204,12 @@ class Observer {
   virtual void on_expand(const PartialHull& /*hull*/, const Facet& /*facet*/, std::int32_t /*apex*/) {}
   /// The run ends; `nearest` is the Lemma 2 stopping facet (or the nearest facet of the full hull).
   virtual void on_terminate(const PartialHull& /*hull*/, const Facet* /*nearest*/) {}
+  /// Return true to receive on_bounds(); each call costs the run one certify() of its partial hull.
+  [[nodiscard]] virtual bool wants_bounds() const { return false; }
+  /// After each expansion: lower <= exact Q <= upper, proved by certify() from the input points and
+  /// the partial hull's witnesses (its surface once every facet faces the origin positively, the
+  /// nearest facet's normal, the input point nearest the origin); +-inf where nothing bounds Q yet.
+  virtual void on_bounds(double /*lower*/, double /*upper*/) {}
 };
 
 /// Computes the quality of conv(points).

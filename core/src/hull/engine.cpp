@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "anytime.h"
 #include "expand.h"
 #include "initial_simplex.h"
 #include "refit.h"
@@ -88,6 +89,8 @@ EngineOutput Engine<D>::run() {
   // Warm the arena and the scratch for a typical run, so early expansions do not reallocate.
   arena_.reserve_for(static_cast<std::size_t>(std::min<std::int64_t>(4 * std::int64_t{n_} + 1024, 1 << 16)));
   partition_all();
+  anytime_ = !std::isnan(input_.options.threshold) || input_.options.max_expansions >= 0 ||
+             (input_.observer != nullptr && input_.observer->wants_bounds());
   const bool lemma_policy = input_.algorithm != Algorithm::quickhull;
   const bool use_heap = input_.algorithm == Algorithm::pqh_heap;
   Observer* observer = input_.observer;
@@ -99,6 +102,10 @@ EngineOutput Engine<D>::run() {
       output.ending = EngineOutput::Ending::failure;
       output.status = Status::iteration_limit;
       output.message = "the expansion cap of " + std::to_string(cap) + " was reached";
+      output.stats = stats_;
+      return output;
+    }
+    if (anytime_ && probe(output)) {
       output.stats = stats_;
       return output;
     }

@@ -5,6 +5,7 @@
 // Engine<2> .. Engine<8>).
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,14 @@ struct EngineInput {
   Options options;
   Algorithm algorithm{Algorithm::pqh};
   Observer* observer{nullptr};
+  /// Options::threshold in the units of the scaled points (NaN: none); the proof uses the original.
+  double scaled_threshold{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// How a run ended. Facets and distances are in the caller's units (scaled back).
 struct EngineOutput {
-  enum class Ending { inside, outside, flat, failure };
+  /// stopped: a threshold query or Options::max_expansions ended the run early (anytime.h).
+  enum class Ending { inside, outside, flat, failure, stopped };
   Ending ending{Ending::failure};
   Status status{Status::ok};
   std::string message;
@@ -52,7 +56,13 @@ struct EngineOutput {
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;   ///< filled when Options::keep_hull
-  Surface surface;           ///< inside: the final (partial) hull, for certify()
+  Surface surface;           ///< inside: the final (partial) hull, for certify(); stopped: if it proved the lower end
+  /// stopped: what certify() proved on the partial hull, why it stopped ("threshold" or
+  /// "max_expansions"), and the input point nearest the origin (the lower end's witness).
+  Bracket bracket;
+  std::string stopped_by;
+  std::int32_t nearest_point{-1};
+  Eigen::VectorXd witness_normal;  ///< stopped: the direction of the least support found
 };
 
 template <int D>
@@ -93,6 +103,13 @@ class Engine final : public PartialHull {
   bool loses_a_vertex();
   void skip_apex(std::int32_t facet, std::int32_t apex);
   void partition_visible(std::int32_t apex);
+  // anytime.h
+  /// A threshold query's decision, Options::max_expansions and Observer::on_bounds, at the top of
+  /// an iteration. Returns true when the run stops there (output filled, Ending::stopped).
+  bool probe(EngineOutput& output);
+  /// certify() of the partial hull as it stands, in the original units: its surface when
+  /// `with_surface`, the normal of `nearest`, and the input point nearest the origin.
+  Bracket prove_partial(std::int32_t nearest, bool with_surface, Surface& surface);
   // engine.cpp
   std::int32_t quickhull_select();
   std::int32_t nearest_by_scan() const;
@@ -217,6 +234,14 @@ class Engine final : public PartialHull {
   bool eps_absorbed_{false};  ///< it absorbed a facet for a dent within the thickness
   std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside, and points rescue_coplanar did
   std::vector<bool> rescued_;          ///< points rescue_coplanar moved once (sized on first use)
+  // anytime.h
+  bool anytime_{false};            ///< a threshold, max_expansions or an observer that wants bounds
+  std::int32_t nearest_point_{-1};  ///< the input point nearest the origin, found on first use
+  std::int64_t bounds_reported_{0};  ///< the iteration count on_bounds() was last called at
+  std::int64_t next_proof_{0};     ///< a threshold proof that failed is tried again from this iteration
+  /// The least support max_j u.p_j among the nearest facets' normals u so far, and that u.
+  double best_support_{std::numeric_limits<double>::infinity()};
+  Vector<D> best_direction_{};
 };
 
 }  // namespace pqh::hull
