@@ -37,6 +37,8 @@ target_include_directories(core_facet_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/c
 target_link_libraries(core_certify_test PRIVATE gmpxx gmp)
 target_link_libraries(core_certify_orientation_test PRIVATE gmpxx gmp)
 target_link_libraries(core_facet_plane_test PRIVATE gmpxx gmp)
+# The true-cone bracket is checked against exact qualities of finer pyramids.
+target_link_libraries(core_cone_bracket_test PRIVATE pqh_oracle)
 pqh_add_tests_in(oracle LIBS pqh_oracle pqh_core)
 if(TARGET pqh_fuzz_support)
   pqh_add_tests_in(fuzz LIBS pqh_fuzz_support)

@@ -142,6 +142,31 @@ if awk -v a="$q_mm" -v b="$q_m" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d 
 "$pqh" grasp --mesh "$meshes/box.obj" --sampler antipodal --contacts 4 --edges 8 --seed 1 | "$pqh" quality - | grep -q '"force_closure":true' &&
   passes=$((passes + 1)) || fail "two antipodal pairs on the cube are not force closure"
 
+# --cone-bracket: the true friction cones' quality between the inscribed and circumscribed pyramids.
+json_number() { grep -o "\"$1\":[^,}]*" | head -1 | cut -d: -f2; }
+"$pqh" grasp --object bar --contacts 4 --edges 8 --seed 1 --cone-bracket >"$work/bracket.json"
+[ "$(wc -l <"$work/bracket.json")" -eq 1 ] && passes=$((passes + 1)) || fail "grasp --cone-bracket: not one line"
+lower=$(json_number true_cone_lower <"$work/bracket.json")
+upper=$(json_number true_cone_upper <"$work/bracket.json")
+if awk -v a="$lower" -v b="$upper" 'BEGIN { exit !(a > 0 && a < b) }'; then passes=$((passes + 1)); else fail "cone bracket [$lower, $upper]"; fi
+grep -q '"certified":true' "$work/bracket.json" && grep -q '"circumscribed":{' "$work/bracket.json" &&
+  grep -q '"edges":8' "$work/bracket.json" && passes=$((passes + 1)) || fail "grasp --cone-bracket keys: $(cat "$work/bracket.json")"
+# pqh quality --cone-bracket on the same grasp's JSON: its own quality line plus the same bracket.
+"$pqh" grasp --object bar --contacts 4 --edges 8 --seed 1 --json >"$work/bracket-grasp.json"
+"$pqh" quality --cone-bracket "$work/bracket-grasp.json" >"$work/bracket-quality.json"
+"$pqh" quality "$work/bracket-grasp.json" >"$work/plain-quality.json"
+[ "$(json_number true_cone_lower <"$work/bracket-quality.json")" = "$lower" ] &&
+  [ "$(json_number true_cone_upper <"$work/bracket-quality.json")" = "$upper" ] &&
+  [ "$(json_number quality <"$work/bracket-quality.json")" = "$(json_number quality <"$work/plain-quality.json")" ] &&
+  passes=$((passes + 1)) || fail "quality --cone-bracket: $(cat "$work/bracket-quality.json")"
+printf '2\n3\n1 0\n0 1\n-1 -1\n' >"$work/in"
+expect_bad cone-points "--cone-bracket needs a grasp JSON file, not points" -- quality --cone-bracket -
+printf '{"contacts":[{"position":[0,0,0],"normal":[0,0,1]}],"friction":1.7e308,"edges":3}' >"$work/in"
+expect_bad cone-overflow "friction: the circumscribed pyramid's mu / cos(pi/k) overflows a double" -- quality --cone-bracket -
+: >"$work/in"
+expect_bad cone-qhull "qhull is the peer" -- grasp --cone-bracket --algorithm qhull
+expect_bad cone-algorithm "--algorithm requires --cone-bracket" -- grasp --algorithm pqh
+
 # --help exits 0 for every subcommand.
 for command in quality exact check grasp bench; do
   "$pqh" "$command" --help >/dev/null 2>&1 && passes=$((passes + 1)) || fail "$command --help"

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "cone_json.h"
 #include "grasp_json.h"
 #include "mesh.h"
 #include "mesh_grasp.h"
@@ -26,6 +27,8 @@ struct Arguments {
   std::uint64_t seed{1};
   std::string wrench_set{"union"};
   bool json{false};
+  bool cone_bracket{false};
+  std::string algorithm{"pqh-fast"};  // DESIGN.md's default
 };
 
 ContactModel model_named(const std::string& name) {
@@ -140,7 +143,16 @@ void add_grasp(CLI::App& app, int& exit_code) {
   command->add_option("--wrench-set", arguments->wrench_set, "union (W2, n*k points) or minkowski (W1, k^n)")
       ->check(CLI::IsMember({"union", "minkowski"}))
       ->capture_default_str();
-  command->add_flag("--json", arguments->json, "print the grasp as grasp JSON instead of its wrenches");
+  CLI::Option* json =
+      command->add_flag("--json", arguments->json, "print the grasp as grasp JSON instead of its wrenches");
+  CLI::Option* cone =
+      command
+          ->add_flag("--cone-bracket", arguments->cone_bracket,
+                     "print one JSON line bracketing the quality of the true friction cones between the inscribed "
+                     "and circumscribed k-edge pyramids, instead of the wrenches")
+          ->excludes(json);
+  add_algorithm_option(command, arguments->algorithm);
+  command->get_option("--algorithm")->needs(cone);
   command->callback([arguments, &exit_code] {
     const Arguments& a = *arguments;
     std::string comment;
@@ -155,6 +167,14 @@ void add_grasp(CLI::App& app, int& exit_code) {
         std::cout << document.dump(2) << '\n';
       }
       exit_code = kExitOk;
+      return;
+    }
+    if (a.cone_bracket) {
+      const ConeBracket bracket = checked_cone_bracket(grasp, algorithm_named(a.algorithm), "");
+      nlohmann::json line = to_json(bracket, grasp);
+      line["grasp"] = comment;
+      print_json(line);
+      exit_code = report_cone_outcome(bracket, "");
       return;
     }
     const WrenchResult wrenches = build_wrenches(grasp);

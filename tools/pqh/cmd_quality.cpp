@@ -12,6 +12,8 @@
 
 #include "batch.h"
 #include "cli.h"
+#include "cone_json.h"
+#include "grasp_json.h"
 #include "pqh/quality.h"
 
 namespace pqh::cli {
@@ -46,6 +48,30 @@ nlohmann::json to_json(const Result& result) {
   return json;
 }
 
+// --cone-bracket: each input is a grasp JSON file, all read before any is computed; each line is
+// the inscribed pyramid's (what `pqh quality FILE` prints) plus the true cones' bracket.
+int print_cone_brackets(const std::vector<std::string>& paths, Algorithm algorithm) {
+  std::vector<Grasp> grasps;
+  for (const std::string& path : paths) {
+    const std::string text = read_text(path);
+    if (!io::looks_like_json(text)) throw InputError(path + ": --cone-bracket needs a grasp JSON file, not points");
+    const io::GraspFile file = io::parse_grasp_json(text);
+    if (!file.outcome.is_ok()) throw InputError(path + ": " + file.outcome.message);
+    grasps.push_back(file.grasp);
+  }
+  int exit_code = kExitOk;
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const ConeBracket bracket = checked_cone_bracket(grasps[i], algorithm, paths[i] + ": ");
+    nlohmann::json line = to_json(bracket.inscribed);
+    line["true_cone_lower"] = bracket.true_cone_lower;
+    line["true_cone_upper"] = bracket.true_cone_upper;
+    line["true_cone_certified"] = bracket.certified;
+    print_json(line);
+    if (report_cone_outcome(bracket, paths[i] + ": ") != kExitOk) exit_code = kExitDisagree;
+  }
+  return exit_code;
+}
+
 }  // namespace
 
 void add_quality(CLI::App& app, int& exit_code) {
@@ -53,6 +79,7 @@ void add_quality(CLI::App& app, int& exit_code) {
   auto algorithm_name = std::make_shared<std::string>("pqh-fast");  // DESIGN.md's default
   auto threads = std::make_shared<int>(1);
   auto stream = std::make_shared<bool>(false);
+  auto cone = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand(
       "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
   add_algorithm_option(command, *algorithm_name);
@@ -60,9 +87,17 @@ void add_quality(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 256));
   command->add_flag("--stream", *stream,
                     "Each input holds many qhull-format point sets back to back; one JSON line per set");
+  command->add_flag("--cone-bracket", *cone,
+                    "Grasp JSON inputs only: add true_cone_lower/true_cone_upper, the quality of the true friction "
+                    "cones bracketed by the inscribed and circumscribed pyramids (one input at a time)")
+      ->excludes("--stream");
   command->add_option("input", *paths, "FILE..., or - for standard input")->required();
-  command->callback([paths, algorithm_name, threads, stream, &exit_code] {
+  command->callback([paths, algorithm_name, threads, stream, cone, &exit_code] {
     const Algorithm algorithm = algorithm_named(*algorithm_name);
+    if (*cone) {
+      exit_code = print_cone_brackets(*paths, algorithm);
+      return;
+    }
     exit_code = kExitOk;
     // Everything is read (and every parse error reported) before anything is computed.
     std::vector<Input> inputs;
