@@ -230,12 +230,7 @@ def grasp_wrenches(positions, normals, friction=0.5, edges=8, model="hard", torq
     wrench_set: "union" (W2: the contacts' wrenches together) or "minkowski" (W1: every sum of one
     wrench per contact). Rows are ordered contact by contact, edge by edge.
     """
-    positions = _contacts(positions, "positions")
-    normals = _contacts(normals, "normals")
-    if positions.shape[1] != 3:
-        raise ValueError(f"positions: expected shape (c, 3), got {positions.shape}")
-    if normals.shape != positions.shape:
-        raise ValueError(f"normals: expected shape {positions.shape} (one per position), got {normals.shape}")
+    positions, normals = _contact_arrays(positions, normals)
     return _pqh.grasp_wrenches(positions, normals, _number(friction, "friction"),
                                _integer(edges, "edges", -2**31, 2**31 - 1), _name(model, "model"),
                                _number(torque_scale, "torque_scale"), _number(torsion, "torsion"),
@@ -271,3 +266,45 @@ def sample_contacts(object="bar", contacts=4, seed=1):
     two (c, 3) arrays (inward unit normals), to pass to grasp_wrenches() with other parameters."""
     _, positions, normals = _sampled(object, contacts, 8, 0.5, seed, "union")
     return positions, normals
+
+
+def _contact_arrays(positions, normals):
+    """positions and normals as two C-ordered (c, 3) float64 arrays, or ValueError naming the fault."""
+    positions = _contacts(positions, "positions")
+    normals = _contacts(normals, "normals")
+    if positions.shape[1] != 3:
+        raise ValueError(f"positions: expected shape (c, 3), got {positions.shape}")
+    if normals.shape != positions.shape:
+        raise ValueError(f"normals: expected shape {positions.shape} (one per position), got {normals.shape}")
+    return positions, normals
+
+
+class ConeBracket(_Record):
+    """The quality of the grasp's true friction cones, bracketed: true_cone_lower <= Q_true <=
+    true_cone_upper, the inscribed k-edge pyramid's certified lower bound and the circumscribed
+    one's (friction mu / cos(pi / k)) certified upper bound. certified is True when both pyramids'
+    results are; inscribed and circumscribed are dicts (quality, lower_bound, upper_bound, certified,
+    friction, status, seconds). The keys are those `pqh grasp --cone-bracket` prints."""
+
+    _repr_keys = ("true_cone_lower", "true_cone_upper", "certified", "edges", "friction")
+
+
+def cone_bracket(positions, normals, friction=0.5, edges=8, model="hard", torque_scale=1.0,
+                 wrench_set="union", algorithm=None, torsion=0.1):
+    """The true-cone bracket of a grasp given as grasp_wrenches() takes it, as a ConeBracket.
+
+    The frictionless model has no cone: both ends are the same run. The soft model's true set is the
+    friction disk times the torsion interval, which its pyramids times that interval contain and
+    hold in the same way. algorithm None means DEFAULT_ALGORITHM (qhull is refused: the bracket needs
+    the core's certified bounds). Bad input, or a circumscribed friction or wrench that overflows a
+    double, raises ValueError; an iteration_limit or numerical_failure is returned in status and
+    message, with the bounds still proved.
+    """
+    positions, normals = _contact_arrays(positions, normals)
+    return ConeBracket(_pqh.cone_bracket(positions, normals, _number(friction, "friction"),
+                                         _integer(edges, "edges", -2**31, 2**31 - 1), _name(model, "model"),
+                                         _number(torque_scale, "torque_scale"), _number(torsion, "torsion"),
+                                         _name(wrench_set, "wrench_set"), algorithm))
+
+
+__all__ += ["ConeBracket", "cone_bracket"]

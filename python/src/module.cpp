@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "batch.h"
+#include "pqh/cone_bracket.h"
 #include "pqh/objects.h"
 #include "pqh/oracle.h"
 #include "pqh/quality.h"
@@ -397,9 +398,9 @@ FloatArray wrenches_of(const Grasp& grasp) {
   return to_rows(wrenches.wrenches);
 }
 
-FloatArray grasp_wrenches(const py::array& positions, const py::array& normals, double friction, int edges,
-                          const std::string& model, double torque_scale, double torsion,
-                          const std::string& wrench_set) {
+// A grasp from the package's checked arrays and parameters. @throws ValueError naming the field.
+Grasp grasp_from(const py::array& positions, const py::array& normals, double friction, int edges,
+                 const std::string& model, double torque_scale, double torsion, const std::string& wrench_set) {
   Grasp grasp;
   const auto* p = static_cast<const double*>(positions.data());
   const auto* n = static_cast<const double*>(normals.data());
@@ -425,7 +426,13 @@ FloatArray grasp_wrenches(const py::array& positions, const py::array& normals, 
   grasp.wrench_set = wrench_set_named(wrench_set);
   const Outcome outcome = validate_grasp(grasp);
   if (!outcome.is_ok()) throw py::value_error(outcome.message);
-  return wrenches_of(grasp);
+  return grasp;
+}
+
+FloatArray grasp_wrenches(const py::array& positions, const py::array& normals, double friction, int edges,
+                          const std::string& model, double torque_scale, double torsion,
+                          const std::string& wrench_set) {
+  return wrenches_of(grasp_from(positions, normals, friction, edges, model, torque_scale, torsion, wrench_set));
 }
 
 // `pqh grasp --object O --contacts N --edges K --friction MU --seed S --wrench-set W` (cmd_grasp.cpp).
@@ -454,6 +461,9 @@ py::tuple sample_grasp_of(const std::string& object_name, int contacts, int edge
 }
 
 }  // namespace
+
+void bind_cone_bracket(py::module_& module);  // at the end of this file
+
 }  // namespace pqh::python
 
 PYBIND11_MODULE(_pqh, module) {
@@ -474,4 +484,60 @@ PYBIND11_MODULE(_pqh, module) {
   module.attr("default_algorithm") = std::string(pqh::to_string(pqh::Algorithm::pqh_fast));
   module.attr("min_dimension") = pqh::kMinDimension;
   module.attr("max_dimension") = pqh::kMaxDimension;
+  bind_cone_bracket(module);
 }
+
+// ---- the true-cone bracket (pqh/cone_bracket.h) -------------------------------------------------
+
+namespace pqh::python {
+namespace {
+
+py::dict pyramid_dict(const Result& result, double friction) {
+  py::dict json;
+  json["quality"] = result.quality;
+  json["lower_bound"] = result.lower_bound;
+  json["upper_bound"] = result.upper_bound;
+  json["certified"] = result.certified;
+  json["friction"] = friction;
+  json["status"] = std::string(to_string(result.status));
+  json["seconds"] = result.stats.seconds;
+  return json;
+}
+
+// `pqh grasp --cone-bracket`'s keys (tools/pqh/cone_json.h) for a grasp given as arrays.
+py::dict cone_bracket_of(const py::array& positions, const py::array& normals, double friction, int edges,
+                         const std::string& model, double torque_scale, double torsion, const std::string& wrench_set,
+                         const py::object& algorithm_name) {
+  const Algorithm algorithm = algorithm_named(algorithm_name);
+  if (algorithm == Algorithm::qhull) {
+    throw py::value_error("algorithm: qhull is the peer, not the core; the bracket needs the core's certified bounds");
+  }
+  const Grasp grasp = grasp_from(positions, normals, friction, edges, model, torque_scale, torsion, wrench_set);
+  ConeBracket bracket;
+  {
+    py::gil_scoped_release release;
+    bracket = cone_bracket(grasp, algorithm);
+  }
+  if (bracket.outcome.status == Status::invalid_input) throw py::value_error(bracket.outcome.message);
+  py::dict json;
+  json["true_cone_lower"] = bracket.true_cone_lower;
+  json["true_cone_upper"] = bracket.true_cone_upper;
+  json["certified"] = bracket.certified;
+  json["inscribed"] = pyramid_dict(bracket.inscribed, bracket.inscribed_friction);
+  json["circumscribed"] = pyramid_dict(bracket.circumscribed, bracket.circumscribed_friction);
+  json["edges"] = grasp.edges;
+  json["friction"] = grasp.friction;
+  json["status"] = std::string(to_string(bracket.outcome.status));
+  json["message"] = bracket.outcome.message;
+  return json;
+}
+
+}  // namespace
+
+void bind_cone_bracket(py::module_& module) {
+  module.def("cone_bracket", &cone_bracket_of, py::arg("positions"), py::arg("normals"), py::arg("friction"),
+             py::arg("edges"), py::arg("model"), py::arg("torque_scale"), py::arg("torsion"), py::arg("wrench_set"),
+             py::arg("algorithm"));
+}
+
+}  // namespace pqh::python
