@@ -7,8 +7,11 @@ import subprocess
 
 import numpy as np
 import pytest
+from hypothesis import given, note
+from hypothesis import strategies as st
 
 import pqh
+import pqh.testing as pt
 from conftest import CLI
 
 # 4-contact bar grasps (pqh grasp --object bar --contacts 4 --seed S) for these seeds.
@@ -52,7 +55,7 @@ def test_inscribed_end_is_the_quality_of_the_grasp_as_given():
                                       "circumscribed", "edges", "friction"}
 
 
-def test_the_exact_quality_of_a_finer_pyramid_lies_in_the_bracket():
+def test_the_exact_quality_of_finer_pyramids_respects_the_bracket():
     seeds = force_closure_seeds()
     assert len(seeds) >= 2
     outside = [seed for seed in SEEDS if seed not in seeds][:1]
@@ -63,7 +66,26 @@ def test_the_exact_quality_of_a_finer_pyramid_lies_in_the_bracket():
         fine_outer = pqh.exact(pqh.grasp_wrenches(positions, normals, edges=16,
                                                   friction=0.5 / math.cos(math.pi / 16))).quality
         assert bracket.true_cone_lower <= fine <= bracket.true_cone_upper, seed
-        assert bracket.true_cone_lower <= fine_outer <= bracket.true_cone_upper, seed
+        assert bracket.true_cone_lower <= fine_outer, seed  # W+_16 holds the cones, which hold W-_4
+
+
+@given(pt.grasps(contacts=(2, 4), edges=(3, 5)), st.sampled_from(["hard", "soft"]))
+def test_random_grasps_bracket_the_exact_quality_of_the_doubled_pyramids(spec, model):
+    # The 2k-edge inscribed pyramid holds the k-edge one (same theta_j) and lies in the cones, so its
+    # exact Q lies in the k-edge bracket. The 2k-edge circumscribed one holds the cones, so its Q is
+    # at least the bracket's lower end; it need not be below the upper end (the circumscribed
+    # pyramids are not nested: the 2k-gon's vertices halfway between the k-gon's lie outside it).
+    positions, normals = pqh.sample_contacts(spec.object, spec.contacts, seed=spec.seed)
+    common = dict(friction=spec.friction, model=model, torsion=0.05)
+    bracket = pqh.cone_bracket(positions, normals, edges=spec.edges, **common)
+    fine = 2 * spec.edges
+    inner = pqh.exact(pqh.grasp_wrenches(positions, normals, edges=fine, **common)).quality
+    outer_friction = spec.friction / math.cos(math.pi / fine)
+    outer = pqh.exact(pqh.grasp_wrenches(positions, normals, edges=fine, friction=outer_friction, model=model,
+                                         torsion=0.05)).quality
+    note(f"{spec}, {model}: [{bracket.true_cone_lower}, {bracket.true_cone_upper}], exact {inner}, {outer}")
+    assert bracket.true_cone_lower <= inner <= bracket.true_cone_upper
+    assert bracket.true_cone_lower <= outer
 
 
 def test_width_falls_as_the_number_of_edges_grows():

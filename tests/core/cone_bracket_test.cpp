@@ -93,9 +93,11 @@ TEST(ConeBracket, InscribedEndIsTheGraspsOwnQualityAndTheEndsAreOrdered) {
 }
 
 // The exact Q of the fine pyramid inscribed in the cones (W-_coarse within it, within the true set)
-// and, unless told not to, of the one circumscribed about them (holding the true set) lies inside
-// the coarse bracket.
-void expect_finer_pyramids_inside(std::uint64_t seed, int coarse, int fine, bool circumscribed = true) {
+// lies inside the coarse bracket. Unless told not to, the fine circumscribed pyramid's (it holds
+// the true set) is at least the bracket's lower end; it may exceed the upper end, since the
+// circumscribed pyramids are not nested (the fine polygon's vertices between the coarse one's lie
+// outside it).
+void expect_finer_pyramids_respect_the_bracket(std::uint64_t seed, int coarse, int fine, bool circumscribed = true) {
   const ConeBracket bracket = cone_bracket(bar(coarse, seed));
   ASSERT_TRUE(bracket.outcome.is_ok()) << bracket.outcome.message;
   const double fine_inscribed = exact_quality_of(bar(fine, seed));
@@ -106,10 +108,9 @@ void expect_finer_pyramids_inside(std::uint64_t seed, int coarse, int fine, bool
   fine_outer.friction = circumscribed_friction(fine_outer.friction, fine);
   const double fine_circumscribed = exact_quality_of(fine_outer);
   EXPECT_LE(bracket.true_cone_lower, fine_circumscribed) << "seed " << seed << ", k " << coarse << " / " << fine;
-  EXPECT_LE(fine_circumscribed, bracket.true_cone_upper) << "seed " << seed << ", k " << coarse << " / " << fine;
 }
 
-TEST(ConeBracket, HoldsTheExactQualityOfFinerPyramids) {
+TEST(ConeBracket, HoldsTheExactQualityOfFinerInscribedPyramids) {
   const std::vector<std::uint64_t> seeds = force_closure_seeds();
   ASSERT_GE(seeds.size(), 3U);
   // Three force-closure grasps and three others, 4-edge brackets against 16-edge pyramids (128
@@ -121,13 +122,13 @@ TEST(ConeBracket, HoldsTheExactQualityOfFinerPyramids) {
       ++others;
     }
   }
-  for (const std::uint64_t seed : chosen) expect_finer_pyramids_inside(seed, 4, 16);
+  for (const std::uint64_t seed : chosen) expect_finer_pyramids_respect_the_bracket(seed, 4, 16);
 }
 
-TEST(ConeBracket, HoldsTheExactQualityOf64EdgePyramids) {
+TEST(ConeBracket, HoldsTheExactQualityOfThe64EdgeInscribedPyramid) {
   // One force-closure grasp, the 8-edge bracket against the 64-edge inscribed pyramid (256 points,
   // ~6 s of CGAL, so one grasp only).
-  expect_finer_pyramids_inside(force_closure_seeds().front(), 8, 64, false);
+  expect_finer_pyramids_respect_the_bracket(force_closure_seeds().front(), 8, 64, false);
 }
 
 TEST(ConeBracket, SoftModelBracketsTheExactQualityOfAFinerSoftPyramid) {
