@@ -509,9 +509,6 @@ py::dict cone_bracket_of(const py::array& positions, const py::array& normals, d
                          const std::string& model, double torque_scale, double torsion, const std::string& wrench_set,
                          const py::object& algorithm_name) {
   const Algorithm algorithm = algorithm_named(algorithm_name);
-  if (algorithm == Algorithm::qhull) {
-    throw py::value_error("algorithm: qhull is the peer, not the core; the bracket needs the core's certified bounds");
-  }
   const Grasp grasp = grasp_from(positions, normals, friction, edges, model, torque_scale, torsion, wrench_set);
   ConeBracket bracket;
   {

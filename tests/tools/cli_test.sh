@@ -161,6 +161,9 @@ grep -q '"certified":true' "$work/bracket.json" && grep -q '"circumscribed":{' "
   passes=$((passes + 1)) || fail "quality --cone-bracket: $(cat "$work/bracket-quality.json")"
 printf '2\n3\n1 0\n0 1\n-1 -1\n' >"$work/in"
 expect_bad cone-points "--cone-bracket needs a grasp JSON file, not points" -- quality --cone-bracket -
+printf '{"contacts":[{"position":[0,0,0],"normal":[0,0,0]}]}' >"$work/zero-normal.json"
+: >"$work/in"
+expect_bad cone-read-first "zero-normal.json: contacts[0].normal: zero normal" -- quality --cone-bracket "$work/bracket-grasp.json" "$work/zero-normal.json"
 printf '{"contacts":[{"position":[0,0,0],"normal":[0,0,1]}],"friction":1.7e308,"edges":3}' >"$work/in"
 expect_bad cone-overflow "friction: the circumscribed pyramid's mu / cos(pi/k) overflows a double" -- quality --cone-bracket -
 : >"$work/in"

@@ -57,6 +57,8 @@ int print_cone_brackets(const std::vector<std::string>& paths, Algorithm algorit
     if (!io::looks_like_json(text)) throw InputError(path + ": --cone-bracket needs a grasp JSON file, not points");
     const io::GraspFile file = io::parse_grasp_json(text);
     if (!file.outcome.is_ok()) throw InputError(path + ": " + file.outcome.message);
+    const Outcome valid = validate_grasp(file.grasp);
+    if (!valid.is_ok()) throw InputError(path + ": " + valid.message);
     grasps.push_back(file.grasp);
   }
   int exit_code = kExitOk;
