@@ -13,6 +13,8 @@
 
 #include "batch.h"
 #include "cli.h"
+#include "cone_json.h"
+#include "grasp_json.h"
 #include "pqh/quality.h"
 
 namespace pqh::cli {
@@ -52,6 +54,32 @@ nlohmann::json to_json(const Result& result) {
   return json;
 }
 
+// --cone-bracket: each input is a grasp JSON file, all read before any is computed; each line is
+// the inscribed pyramid's (what `pqh quality FILE` prints) plus the true cones' bracket.
+int print_cone_brackets(const std::vector<std::string>& paths, Algorithm algorithm) {
+  std::vector<Grasp> grasps;
+  for (const std::string& path : paths) {
+    const std::string text = read_text(path);
+    if (!io::looks_like_json(text)) throw InputError(path + ": --cone-bracket needs a grasp JSON file, not points");
+    const io::GraspFile file = io::parse_grasp_json(text);
+    if (!file.outcome.is_ok()) throw InputError(path + ": " + file.outcome.message);
+    const Outcome valid = validate_grasp(file.grasp);
+    if (!valid.is_ok()) throw InputError(path + ": " + valid.message);
+    grasps.push_back(file.grasp);
+  }
+  int exit_code = kExitOk;
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const ConeBracket bracket = checked_cone_bracket(grasps[i], algorithm, paths[i] + ": ");
+    nlohmann::json line = to_json(bracket.inscribed);
+    line["true_cone_lower"] = bracket.true_cone_lower;
+    line["true_cone_upper"] = bracket.true_cone_upper;
+    line["true_cone_certified"] = bracket.certified;
+    print_json(line);
+    if (report_cone_outcome(bracket, paths[i] + ": ") != kExitOk) exit_code = kExitDisagree;
+  }
+  return exit_code;
+}
+
 }  // namespace
 
 void add_quality(CLI::App& app, int& exit_code) {
@@ -60,6 +88,7 @@ void add_quality(CLI::App& app, int& exit_code) {
   auto threads = std::make_shared<int>(1);
   auto stream = std::make_shared<bool>(false);
   auto options = std::make_shared<Options>();
+  auto cone = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand(
       "quality", "Compute the quality of point sets or grasp files (FILE... or - for stdin), one JSON line each");
   add_algorithm_option(command, *algorithm_name);
@@ -73,14 +102,24 @@ void add_quality(CLI::App& app, int& exit_code) {
   command->add_option("--max-expansions", options->max_expansions,
                       "Stop after N expansions and report the bracket proved so far")
       ->check(CLI::NonNegativeNumber);
+  command->add_flag("--cone-bracket", *cone,
+                    "Grasp JSON inputs only: add true_cone_lower/true_cone_upper, the quality of the true friction "
+                    "cones bracketed by the inscribed and circumscribed pyramids (one input at a time)")
+      ->excludes("--stream")
+      ->excludes(threshold);
   command->add_option("input", *paths, "FILE..., or - for standard input")->required();
-  command->callback([paths, algorithm_name, threads, stream, options, threshold, &exit_code] {
+  command->callback([paths, algorithm_name, threads, stream, options, threshold, cone, &exit_code] {
     if (threshold->count() > 0 && !std::isfinite(options->threshold)) {
       throw InputError("--threshold must be a finite number");
     }
     const Algorithm algorithm = algorithm_named(*algorithm_name);
     if (algorithm == Algorithm::qhull && (threshold->count() > 0 || options->max_expansions >= 0)) {
       throw InputError("--threshold and --max-expansions need a core algorithm; qhull computes the whole hull");
+    }
+    if (*cone) {
+      if (options->max_expansions >= 0) throw InputError("--cone-bracket computes both pyramids in full: drop --max-expansions");
+      exit_code = print_cone_brackets(*paths, algorithm);
+      return;
     }
     exit_code = kExitOk;
     // Everything is read (and every parse error reported) before anything is computed.
