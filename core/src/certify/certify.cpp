@@ -190,15 +190,17 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
   // cancel, so g's orientation is f's times (-1)^(i + j + inversions of pi + 1). same[f, i] keeps
   // whether that sign is +.
   std::vector<std::int8_t> same(size, -1);
+  // where[v]: the position of input point v among f's vertices (the last, were one listed twice), or -1.
+  std::vector<std::int8_t> where(static_cast<std::size_t>(points.cols()), -1);
   for (std::int32_t f = 0; f < facets; ++f) {
+    for (int a = 0; a < d; ++a) where[static_cast<std::size_t>(surface.vertices[at(f, a)])] = static_cast<std::int8_t>(a);
     for (int i = 0; i < d; ++i) {
       if (same[at(f, i)] >= 0) continue;  // matched from the other side
       const std::int32_t g = surface.neighbours[at(f, i)];
       std::array<int, 8> position{};  // where g's ridge vertices stand in f, in g's order
       int j = -1, q = 0;
       for (int b = 0; b < d; ++b) {
-        int p = -1;
-        for (int a = 0; a < d; ++a) p = surface.vertices[at(f, a)] == surface.vertices[at(g, b)] ? a : p;
+        const int p = where[static_cast<std::size_t>(surface.vertices[at(g, b)])];
         if (p >= 0 && p != i) position[static_cast<std::size_t>(q++)] = p;
         else j = j < 0 ? b : d;  // d: a second vertex of g off the ridge
       }
@@ -212,6 +214,7 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
       }
       same[at(f, i)] = same[at(g, j)] = static_cast<std::int8_t>(parity);
     }
+    for (int a = 0; a < d; ++a) where[static_cast<std::size_t>(surface.vertices[at(f, a)])] = -1;
   }
   // Orient the facets coherently, from facet 0 across the matched ridges.
   std::vector<int> orientation(static_cast<std::size_t>(facets), 0);

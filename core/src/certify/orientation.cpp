@@ -16,7 +16,8 @@
 namespace pqh::certify_detail {
 namespace {
 
-using Matrix = std::array<std::array<double, 8>, 8>;  // [row][column], d <= 8
+template <int D>
+using Matrix = std::array<std::array<double, D>, D>;  // [row][column]
 // sqrt(d), rounded up (the bound's 1 + 1e-12 covers the rest).
 constexpr double kRoot[9] = {0, 1, 1.4142135623730952, 1.7320508075688774, 2, 2.2360679774997899,
                              2.4494897427831783, 2.6457513110645907, 2.8284271247461903};
@@ -26,27 +27,29 @@ constexpr double kRoot[9] = {0, 1, 1.4142135623730952, 1.7320508075688774, 2, 2.
 // column k of |L| |U| is at most c_k = sum_{j<=k} |u_jk| entrywise, and Hadamard's inequality,
 // applied to each of the 2^d - 1 terms that multilinearity gives for det(LU - E) - det(LU), bounds
 // |det(P A) - prod u_kk| by ((1 + gamma_d)^d - 1) d^(d/2) prod c_k. kTiny in c_k covers underflow.
-int filtered_sign(Matrix a, int d) {
+// D is a template parameter so that the loops unroll; a is eliminated in place.
+template <int D>
+int filtered_sign(Matrix<D>& a) {
   int sign = 1;
-  for (int k = 0; k < d; ++k) {
+  for (int k = 0; k < D; ++k) {
     int pivot = k;
-    for (int r = k + 1; r < d; ++r) {
+    for (int r = k + 1; r < D; ++r) {
       if (std::abs(a[r][k]) > std::abs(a[pivot][k])) pivot = r;
     }
     if (a[pivot][k] == 0.0) return 0;  // undecided: the exact sign decides
     if (pivot != k) std::swap(a[pivot], a[k]), sign = -sign;
-    for (int r = k + 1; r < d; ++r) {
+    for (int r = k + 1; r < D; ++r) {
       const double l = a[r][k] / a[k][k];
-      for (int c = k + 1; c < d; ++c) a[r][c] -= l * a[k][c];
+      for (int c = k + 1; c < D; ++c) a[r][c] -= l * a[k][c];
     }
   }
-  const double g = gamma(d);
+  const double g = gamma(D);
   // The bound's own rounding (fewer than 3d + 3 operations on positive terms, each within u) is
   // covered by the factor 1 + 1e-12 many times over; so is the product's below.
-  double bound = d * g * (1.0 + d * g) * (1.0 + 1e-12);
+  double bound = D * g * (1.0 + D * g) * (1.0 + 1e-12);
   double product = 1.0;
-  const double root_d = kRoot[d];
-  for (int k = 0; k < d; ++k) {
+  const double root_d = kRoot[D];
+  for (int k = 0; k < D; ++k) {
     double column = kTiny;
     for (int j = 0; j <= k; ++j) column += std::abs(a[j][k]);
     bound *= column * root_d;
@@ -57,6 +60,35 @@ int filtered_sign(Matrix a, int d) {
 #endif
   if (std::abs(product) * (1.0 - 1e-12) <= bound) return 0;
   return product > 0.0 ? sign : -sign;
+}
+
+// The filter's matrix: each column as the scaled points give it, or, for a column whose largest
+// entry is below 2^-100, the exact coordinates scaled so that it lies in [1, 2) (each entry within
+// 2^-1075 of exact, in kTiny). Returns false for a zero column (a vertex at the origin).
+template <int D>
+bool filter_matrix(const double* const* scaled, const double* const* columns, Matrix<D>& a) {
+  for (int c = 0; c < D; ++c) {
+    double largest = 0.0;
+    for (int r = 0; r < D; ++r) largest = std::max(largest, std::abs(scaled[c][r]));
+    if (largest >= 0x1p-100) {  // |entries| < 2 and the bound's product cannot underflow
+      for (int r = 0; r < D; ++r) a[r][c] = scaled[c][r];
+      continue;
+    }
+    largest = 0.0;
+    for (int r = 0; r < D; ++r) largest = std::max(largest, std::abs(columns[c][r]));
+    if (largest == 0.0) return false;
+    const int e = std::ilogb(largest);
+    for (int r = 0; r < D; ++r) a[r][c] = std::ldexp(columns[c][r], -e);
+  }
+  return true;
+}
+
+// The filter's sign, 0 when it cannot decide; `zero` when a column is 0 (the sign is 0 exactly).
+template <int D>
+int filtered(const double* const* scaled, const double* const* columns, bool& zero) {
+  Matrix<D> a;
+  zero = !filter_matrix<D>(scaled, columns, a);
+  return zero ? 0 : filtered_sign<D>(a);
 }
 
 // The exact sign: each double is an integer times a power of two, so scaling column k by 2^-e_k
@@ -118,23 +150,18 @@ int exact_sign(const double* const* columns, int d) {
 }  // namespace
 
 int orientation_sign(const double* const* scaled, const double* const* columns, int d, bool& exact) {
-  Matrix a{};
-  for (int c = 0; c < d; ++c) {
-    double largest = 0.0;
-    for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(scaled[c][r]));
-    if (largest >= 0x1p-100) {  // |entries| < 2 and the bound's product cannot underflow
-      for (int r = 0; r < d; ++r) a[r][c] = scaled[c][r];
-      continue;
-    }
-    // A small column comes from the exact coordinates, scaled so its largest entry lies in [1, 2)
-    // (each entry within 2^-1075 of exact, in kTiny).
-    largest = 0.0;
-    for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(columns[c][r]));
-    if (largest == 0.0) return exact = false, 0;  // a vertex at the origin
-    const int e = std::ilogb(largest);
-    for (int r = 0; r < d; ++r) a[r][c] = std::ldexp(columns[c][r], -e);
+  bool zero = false;
+  int sign = 0;
+  switch (d) {
+    case 2: sign = filtered<2>(scaled, columns, zero); break;
+    case 3: sign = filtered<3>(scaled, columns, zero); break;
+    case 4: sign = filtered<4>(scaled, columns, zero); break;
+    case 5: sign = filtered<5>(scaled, columns, zero); break;
+    case 6: sign = filtered<6>(scaled, columns, zero); break;
+    case 7: sign = filtered<7>(scaled, columns, zero); break;
+    default: sign = filtered<8>(scaled, columns, zero); break;
   }
-  const int sign = filtered_sign(a, d);
+  if (zero) return exact = false, 0;  // a vertex at the origin
   exact = sign == 0;
   return exact ? exact_sign(columns, d) : sign;
 }
