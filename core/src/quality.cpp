@@ -187,11 +187,16 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       hull_free.definition4_distance = std::numeric_limits<double>::quiet_NaN();
       take_witness(decided, hull_free);
       settle(points, s, options, &decided, hull_free);
-      // A threshold query is answered as soon as the bracket excludes the threshold.
+      // It stands only as what it is meant to be, a proof that the origin is outside: a certified
+      // bracket that still holds 0 (the origin within the band, where 0 is an agreeing answer) has
+      // no facet to show for its 0, and the hull answers instead (a 4-D set 7.6e-10 outside at
+      // s = 36, corpus/lemmas/regression-hull-free-zero-within-the-band.bin). A threshold query
+      // is answered as soon as the bracket excludes the threshold.
+      const bool outside = hull_free.certified && hull_free.upper_bound < 0.0;
       const bool excluded =
           hull_free.lower_bound > options.threshold || hull_free.upper_bound <= options.threshold;
-      if (!hull_free.certified && excluded) hull_free.stopped_by = "threshold";
-      if (hull_free.certified || excluded) {
+      if (!outside && excluded) hull_free.stopped_by = "threshold";
+      if (outside || excluded) {
         result = std::move(hull_free);
         result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return result;

@@ -134,5 +134,21 @@ TEST(WolfeRegression, HullFreeOutsideAtTheMarginFallsThroughToTheHull) {
   EXPECT_GT(quality(points, Algorithm::pqh_fast).stats.hyperplanes_created, 0) << "the hull decided";
 }
 
+// 16 points in 4-D at s = 36 (a cube of side 64 nudged by up to 5e-7), the origin 7.6e-10 outside,
+// within DESIGN.md's band (3.6e-8). Wolfe's own bound excludes 0, and the bracket its witness
+// proves, [-7.55e-10, 5.7e-9], is within the band: pqh-fast's hull-free answer would be a certified
+// 0 with no facet behind it, which verify() refuses. The hull-free answer stands only when its
+// bracket proves the origin outside; here the hull answers -7.553e-10, as every other algorithm.
+TEST(WolfeRegression, HullFreeZeroWithinTheBandFallsThroughToTheHull) {
+  const Points points = decoded("corpus/lemmas/regression-hull-free-zero-within-the-band.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_LT(exact.quality, 0.0) << "the premise: the origin outside";
+  ASSERT_GT(exact.quality, -1e-9 * points.cwiseAbs().maxCoeff()) << "the premise: within the band";
+  expect_exact_and_certified(points, exact);
+  const Result fast = quality(points, Algorithm::pqh_fast);
+  EXPECT_GT(fast.stats.hyperplanes_created, 0) << "the hull decided";
+  EXPECT_LT(fast.quality, 0.0);
+}
+
 }  // namespace
 }  // namespace pqh
