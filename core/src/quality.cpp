@@ -169,11 +169,9 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
     decided = min_norm_point(points);
     have_min_norm = decided.status == Status::ok;
     result.stats.distance_tests += decided.distance_tests;
-#if PQH_MUTANT_fast_ignores_bound  // mutant: any positive Wolfe distance taken as outside
-    if (have_min_norm && decided.distance > 0.0) {
-#else
+    // Wolfe's own bound first: a filter that spares an inside origin a certify() that cannot prove
+    // it outside. The proof below decides; this test only saves its cost.
     if (have_min_norm && decided.distance > decided.error_bound) {
-#endif
       // Flat sets keep their status (and their plane certificate); affine_rank is one small QR.
       if (affine_rank(points) < d) {
         flat_result(points, 0.0, result);
@@ -192,7 +190,11 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       // no facet to show for its 0, and the hull answers instead (a 4-D set 7.6e-10 outside at
       // s = 36, corpus/lemmas/regression-hull-free-zero-within-the-band.bin). A threshold query
       // is answered as soon as the bracket excludes the threshold.
+#if PQH_MUTANT_hull_free_zero  // mutant: a certified hull-free bracket that holds 0 stands
+      const bool outside = hull_free.certified;
+#else
       const bool outside = hull_free.certified && hull_free.upper_bound < 0.0;
+#endif
       const bool excluded =
           hull_free.lower_bound > options.threshold || hull_free.upper_bound <= options.threshold;
       if (!outside && excluded) hull_free.stopped_by = "threshold";
