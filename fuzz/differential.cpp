@@ -75,11 +75,16 @@ void check_own_bracket(const Points& points, const char* target, const Result& r
 
 }  // namespace
 
+std::uint64_t input_hash(const std::uint8_t* data, std::size_t size) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
+  return hash;
+}
+
 Checks sampled_checks(const std::uint8_t* data, std::size_t size, const Points& points) {
   Checks checks;
   if (points.cols() <= kAlwaysExactPoints || exact_every() == 1) return checks;
-  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bit
-  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
+  const std::uint64_t hash = input_hash(data, size);
   if (hash % exact_every() == 0) return checks;
   checks.exact = false;
   checks.every_algorithm = false;

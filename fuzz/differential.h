@@ -16,6 +16,10 @@ namespace pqh::fuzz {
 /// The core algorithms every geometric fuzz target runs.
 const std::vector<Algorithm>& fuzzed_algorithms();
 
+/// FNV-1a (64 bit) of the input bytes: the same input always makes the same sampled choices, so a
+/// finding replays.
+std::uint64_t input_hash(const std::uint8_t* data, std::size_t size);
+
 /// Which of the expensive checks an execution runs (check_against_oracle()).
 struct Checks {
   /// The exact oracle: oracle::exact_quality() (a CGAL triangulation) and oracle::compare().

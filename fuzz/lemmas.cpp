@@ -116,12 +116,10 @@ class LemmaWatcher : public Observer {
 };
 
 // The threshold an execution asks: the answer itself, or the answer moved by 1e-12 s to 0.1 s either
-// way, chosen by an FNV-1a hash of the input bytes so that a finding replays.
+// way, chosen by the input's hash so that a finding replays.
 double threshold_for(const std::uint8_t* data, std::size_t size, double quality, double s) {
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ULL;
   constexpr double kMoves[] = {0.0, 1e-12, -1e-12, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3, -1e-3, 0.1, -0.1};
-  return quality + kMoves[hash % std::size(kMoves)] * s;
+  return quality + kMoves[fuzz::input_hash(data, size) % std::size(kMoves)] * s;
 }
 
 // A proved bracket against the exact Q (ulp slack: exact.quality is the exact value rounded), or,

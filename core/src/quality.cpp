@@ -121,8 +121,9 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
   double s = 0.0;
   MinNormResult decided;
   bool have_min_norm = false;
-  const auto finish = [&]() -> Result {
-    settle(points, s, options, have_min_norm ? &decided : nullptr, result);
+  // `proved`: the bracket a stopped run's partial hull proved, kept as it is.
+  const auto finish = [&](const Bracket* proved = nullptr) -> Result {
+    settle(points, s, options, have_min_norm ? &decided : nullptr, result, proved);
     result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(result);
   };
@@ -195,8 +196,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 #else
       const bool outside = hull_free.certified && hull_free.upper_bound < 0.0;
 #endif
-      const bool excluded =
-          hull_free.lower_bound > options.threshold || hull_free.upper_bound <= options.threshold;
+      const bool excluded = hull::answers_threshold(hull_free.lower_bound, hull_free.upper_bound, options.threshold);
       if (!outside && excluded) hull_free.stopped_by = "threshold";
       if (outside || excluded) {
         result = std::move(hull_free);
@@ -232,7 +232,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       flat_result(points, run.flat_width, result);
       return finish();
     case Ending::stopped:
-      // The partial hull's estimate, inside the bracket it proved; settle() keeps that bracket.
+      // The partial hull's estimate, inside the bracket it proved; finish() keeps that bracket.
       result.quality = run.nearest.offset;
       result.definition4_distance = run.definition4_distance;
       result.surface = std::move(run.surface);
@@ -240,14 +240,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       result.witness_weights = {1.0};
       result.witness_normal = std::move(run.witness_normal);
       result.stopped_by = run.stopped_by;
-      result.skipped_points = std::move(run.skipped);
-      result.nearest_facet = run.nearest.vertices;
-      result.nearest_normal = run.nearest.normal;
-      result.nearest_offset = run.nearest.offset;
-      if (options.keep_hull) result.hull = std::move(run.hull);
-      settle(points, s, options, nullptr, result, &run.bracket);
-      result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return result;
+      break;
     case Ending::inside:
       result.quality = run.nearest.offset;
       result.definition4_distance = run.nearest.offset;
@@ -277,7 +270,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
   result.nearest_normal = run.nearest.normal;
   result.nearest_offset = run.nearest.offset;
   if (options.keep_hull) result.hull = std::move(run.hull);
-  return finish();
+  return finish(run.ending == Ending::stopped ? &run.bracket : nullptr);
 }
 
 }  // namespace
@@ -294,7 +287,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
   Result result = run_once(points, algorithm, options, observer);
   const auto answers_threshold = [&options](const Result& r) {
-    return r.lower_bound > options.threshold || r.upper_bound <= options.threshold;
+    return hull::answers_threshold(r.lower_bound, r.upper_bound, options.threshold);
   };
   const auto try_instead = [&](Algorithm other_algorithm, const Options& other_options) {
     if (result.status != Status::ok || result.certified || result.stats.hyperplanes_created == 0) return;

@@ -27,6 +27,12 @@ struct Soup {
 std::string number(double value);
 
 // ---- mesh_records.cpp ----
+/// The index past blank space and '#' comment lines from i, as CGAL's OFF scanner skips them.
+std::size_t skip_blanks_and_comments(std::string_view text, std::size_t i);
+/// OFF's keyword ([ST][C][N][4][n]OFF), which may run into the first count as in "OFF8 6 12": the
+/// first word past blanks and comments holds it. Sets [start, end) to it (end just past "OFF");
+/// @return false when that word holds no "OFF".
+bool find_off_keyword(std::string_view text, std::size_t& start, std::size_t& end);
 /// OFF's keyword, counts and every record, as CGAL's scanner will read them.
 Outcome check_off(std::string_view bytes, const MeshLimits& limits);
 /// OBJ's face index 0, which CGAL's reader takes for "the next vertex".

@@ -182,24 +182,11 @@ std::string diagnose_line(std::string_view bytes, std::size_t position, std::siz
   return "";
 }
 
-// Where OFF's keyword ends, found as CGAL's header reader finds it: past blank space and '#'
-// comment lines, the first word's letters and digits, which hold "OFF" (check_off() refuses a file
-// whose first word does not). @return text.size() if there is no keyword.
+// Where OFF's keyword ends, found as CGAL's header reader finds it (find_off_keyword; check_off()
+// refuses a file whose first word holds no "OFF"). @return text.size() if there is no keyword.
 std::size_t keyword_end(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    if (std::isspace(static_cast<unsigned char>(text[i]))) {
-      ++i;
-    } else if (text[i] == '#') {
-      while (i < text.size() && text[i] != '\n') ++i;
-    } else {
-      break;
-    }
-  }
-  const std::size_t start = i;
-  while (i < text.size() && std::isalnum(static_cast<unsigned char>(text[i]))) ++i;
-  const std::size_t off = text.substr(start, i - start).find("OFF");
-  return off == std::string::npos ? text.size() : start + off + 3;
+  std::size_t start = 0, end = 0;
+  return find_off_keyword(text, start, end) ? end : text.size();
 }
 
 // Runs CGAL's reader for the format. @return "" or why it failed.

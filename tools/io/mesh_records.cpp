@@ -128,30 +128,36 @@ Outcome check_off_records(std::string_view bytes, std::size_t position, const st
 
 }  // namespace
 
+std::size_t skip_blanks_and_comments(std::string_view text, std::size_t i) {
+  while (i < text.size()) {
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+    } else if (text[i] == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else {
+      break;
+    }
+  }
+  return i;
+}
+
+bool find_off_keyword(std::string_view text, std::size_t& start, std::size_t& end) {
+  start = skip_blanks_and_comments(text, 0);
+  std::size_t i = start;
+  while (i < text.size() && std::isalnum(static_cast<unsigned char>(text[i]))) ++i;
+  const std::size_t off = text.substr(start, i - start).find("OFF");
+  if (off == std::string_view::npos) return false;
+  end = start + off + 3;
+  return true;
+}
+
 // OFF's header counts: CGAL's header reader turns nv + nf into an int estimate of half-edges and
 // doubles the edge count in int, so counts beyond the limits are refused before it reads them.
 // Binary OFF is refused (its records need a binary scanner of their own), and so is n-dimensional OFF.
 Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
-  std::size_t i = 0;
-  const auto skip_blanks_and_comments = [&]() {
-    while (i < bytes.size()) {
-      if (std::isspace(static_cast<unsigned char>(bytes[i]))) {
-        ++i;
-      } else if (bytes[i] == '#') {
-        while (i < bytes.size() && bytes[i] != '\n') ++i;
-      } else {
-        break;
-      }
-    }
-  };
-  skip_blanks_and_comments();
-  const std::size_t start = i;
-  while (i < bytes.size() && std::isalnum(static_cast<unsigned char>(bytes[i]))) ++i;
-  // The keyword ([ST][C][N][4][n]OFF) may run into the first count, as in "OFF8 6 12".
-  const std::size_t off = bytes.substr(start, i - start).find("OFF");
-  if (off == std::string_view::npos) return Outcome::invalid("not an OFF file: it does not start with the OFF keyword");
-  const std::string keyword(bytes.substr(start, off + 3));
-  i = start + off + 3;
+  std::size_t start = 0, i = 0;
+  if (!find_off_keyword(bytes, start, i)) return Outcome::invalid("not an OFF file: it does not start with the OFF keyword");
+  const std::string keyword(bytes.substr(start, i - start));
   if (keyword.find('n') != std::string::npos) return Outcome::invalid("n-dimensional OFF (nOFF) is not supported");
   // CGAL's scanner finds texture coordinates from the colour's place: after it, where the OFF
   // format puts them, only with a colour, and at an index it never set without one.
@@ -179,7 +185,7 @@ Outcome check_off(std::string_view bytes, const MeshLimits& limits) {
   for (int count = 0; count < 3; ++count) {
     if (count == 0) {
       skip_spaces();
-      if (i >= bytes.size() || bytes[i] == '\n' || bytes[i] == '\r' || bytes[i] == '#') skip_blanks_and_comments();
+      if (i >= bytes.size() || bytes[i] == '\n' || bytes[i] == '\r' || bytes[i] == '#') i = skip_blanks_and_comments(bytes, i);
     } else {
       skip_spaces();
     }

@@ -55,9 +55,7 @@ bool Engine<D>::probe(EngineOutput& output) {
   const std::int32_t nearest = closed && heap_active_ ? nearest_by_heap() : nearest_by_scan();
   // The upper end: the least support of the nearest facets' normals so far, kept as a witness.
   const FacetRecord<D>& facet = arena_[nearest];
-  double support = -std::numeric_limits<double>::infinity();
-  for (std::int32_t j = 0; j < n_; ++j) support = std::max(support, dot<D>(facet.normal.data(), point(j)));
-  stats_.distance_tests += n_;
+  const double support = facet.offset + reach(nearest);
   if (!(support >= best_support_)) best_support_ = support, best_direction_ = facet.normal;
   // A threshold above the answer is proved by the final facet itself, as soon as it is built: so
   // each facet of the last expansion that lies nearer than q has its support measured, stopping
@@ -67,12 +65,12 @@ bool Engine<D>::probe(EngineOutput& output) {
     for (const std::int32_t slot : cone_) {
       const FacetRecord<D>& made = arena_[slot];
       if (!made.live || !(made.offset < q) || !(made.offset + made.furthest_distance < q)) continue;
-      double reach = -std::numeric_limits<double>::infinity();
-      std::int32_t j = 0;
-      for (; j < n_ && reach < q; ++j) reach = std::max(reach, dot<D>(made.normal.data(), point(j)));
-      stats_.distance_tests += j;
-      // Below q, every point was measured: reach is the support.
-      if (reach < q && reach < best_support_) best_support_ = reach, best_direction_ = made.normal;
+      const double limit = q - made.offset;
+      const double beyond = reach(slot, limit);
+      // Within the limit, every point was measured: offset + beyond is the support.
+      if (beyond <= limit && made.offset + beyond < best_support_) {
+        best_support_ = made.offset + beyond, best_direction_ = made.normal;
+      }
     }
   }
   bool decides = false;
@@ -84,7 +82,7 @@ bool Engine<D>::probe(EngineOutput& output) {
   Surface surface;
   const Bracket bracket = prove_partial(nearest, closed, surface);
   if (report) observer->on_bounds(bracket.lower, bracket.upper);
-  const bool excluded = query && (bracket.lower > options.threshold || bracket.upper <= options.threshold);
+  const bool excluded = answers_threshold(bracket.lower, bracket.upper, options.threshold);
   // The floating-point bounds said yes and the proof said no: try again once the run has grown.
   if (decides && !excluded) next_proof_ = 2 * stats_.iterations + 1;
   if (!excluded && !capped) return false;

@@ -528,10 +528,10 @@ double Engine<D>::nearest_error(std::int32_t slot, bool tight) const {
 // rules gave). One pass over the points measures the loss instead, at the cost of n dot products
 // (a few microseconds at n = 10k, against the milliseconds of the run).
 template <int D>
-double Engine<D>::reach(std::int32_t slot) {
+double Engine<D>::reach(std::int32_t slot, double stop) {
   const FacetRecord<D>& facet = arena_[slot];
   double highest = 0.0;
-  for (std::int32_t index = 0; index < n_; ++index) highest = std::max(highest, distance(facet, index));
+  for (std::int32_t index = 0; index < n_ && !(highest > stop); ++index) highest = std::max(highest, distance(facet, index));
   return highest;
 }
 

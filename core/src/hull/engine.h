@@ -39,6 +39,10 @@ struct EngineInput {
   double scaled_threshold{std::numeric_limits<double>::quiet_NaN()};
 };
 
+/// Whether a proved bracket [lower, upper] answers "is Q > q?": Q > q when lower > q, Q <= q when
+/// upper <= q. False for q NaN (no threshold).
+inline bool answers_threshold(double lower, double upper, double q) { return lower > q || upper <= q; }
+
 /// How a run ended. Facets and distances are in the caller's units (scaled back).
 struct EngineOutput {
   /// stopped: a threshold query or Options::max_expansions ended the run early (anytime.h).
@@ -125,7 +129,9 @@ class Engine final : public PartialHull {
   void export_surface(Surface& surface) const;
   /// The rounding in a facet's offset (engine.cpp); `tight` false: a cheap upper bound on it.
   [[nodiscard]] double nearest_error(std::int32_t slot, bool tight = true) const;
-  [[nodiscard]] double reach(std::int32_t slot);
+  /// How far the points reach beyond a facet's hyperplane (at least 0); the scan stops once that
+  /// exceeds `stop`, so a result above `stop` may be short of the reach.
+  [[nodiscard]] double reach(std::int32_t slot, double stop = std::numeric_limits<double>::infinity());
   [[nodiscard]] double shortfall(std::int32_t nearest) const;
   /// A lower bound on the origin's distance from a facet's simplex (engine.cpp).
   [[nodiscard]] double distance_floor(std::int32_t slot) const;
