@@ -43,13 +43,15 @@ int filtered(const std::vector<std::vector<double>>& columns, int d, bool& exact
     for (const double value : columns[static_cast<std::size_t>(c)]) largest = std::max(largest, std::abs(value));
   }
   const int e = largest > 0.0 ? std::ilogb(largest) : 0;
-  std::vector<std::vector<double>> scaled = columns;
-  std::array<const double*, 8> scaled_pointers{};
+  std::vector<std::vector<double>> scaled = columns, filter = columns;
+  std::array<const double*, 8> filter_pointers{};
   for (int c = 0; c < d; ++c) {
     for (double& value : scaled[static_cast<std::size_t>(c)]) value = std::ldexp(value, -e);
-    scaled_pointers[static_cast<std::size_t>(c)] = scaled[static_cast<std::size_t>(c)].data();
+    const bool nonzero = filter_column(scaled[static_cast<std::size_t>(c)].data(), columns[static_cast<std::size_t>(c)].data(), d,
+                                       filter[static_cast<std::size_t>(c)].data());
+    filter_pointers[static_cast<std::size_t>(c)] = nonzero ? filter[static_cast<std::size_t>(c)].data() : nullptr;
   }
-  return orientation_sign(scaled_pointers.data(), pointers.data(), d, exact);
+  return orientation_sign(filter_pointers.data(), pointers.data(), d, exact);
 }
 
 // Nearly singular matrices (the last column a rounded combination of the others, nudged by an ulp

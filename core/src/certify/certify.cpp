@@ -18,11 +18,21 @@ namespace {
 using namespace certify_detail;
 using Direction = std::array<double, 8>;
 
-// The points times 2^-e, with s = max |p'| in [1, 2); e = 0 when every point is 0.
+// kParity[m]: the parity of the number of bits set in m < 256.
+constexpr std::array<unsigned char, 256> kParity = [] {
+  std::array<unsigned char, 256> table{};
+  for (unsigned m = 1; m < 256; ++m) table[m] = static_cast<unsigned char>(table[m >> 1] ^ (m & 1U));
+  return table;
+}();
+
+// The points times 2^-e, with s = max |p'| in [1, 2); e = 0 when every point is 0. filter holds
+// each point's column for the orientation filter (filter_column()), null for a point at the origin.
 struct Scaled {
   Points points;
   int e{0};
   double s{0.0};
+  Points filter_points;
+  std::vector<const double*> filter;
   [[nodiscard]] const double* point(Eigen::Index j) const { return points.data() + points.rows() * j; }
 };
 
@@ -148,12 +158,13 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
   const auto facets = static_cast<std::int32_t>(size / static_cast<std::size_t>(d));
   const auto at = [d](std::int32_t f, int i) { return static_cast<std::size_t>(f) * static_cast<std::size_t>(d) + static_cast<std::size_t>(i); };
   const auto vertex = [&](std::int32_t f, int i) { return points.data() + static_cast<Eigen::Index>(d) * surface.vertices[at(f, i)]; };
-  // The sign of det[v_0 .. v_{d-1}] with column `slot` replaced by z (none: the facet's own).
-  const auto side = [&](std::int32_t f, int slot, const double* z) {
+  // The sign of det[v_0 .. v_{d-1}] with column `slot` replaced by z (none: the facet's own);
+  // z_filter is z's filter column.
+  const auto side = [&](std::int32_t f, int slot, const double* z, const double* z_filter) {
     std::array<const double*, 8> columns{}, filter{};
     for (int i = 0; i < d; ++i) {
       columns[static_cast<std::size_t>(i)] = i == slot ? z : vertex(f, i);
-      filter[static_cast<std::size_t>(i)] = i == slot ? z : scaled.point(surface.vertices[at(f, i)]);
+      filter[static_cast<std::size_t>(i)] = i == slot ? z_filter : scaled.filter[static_cast<std::size_t>(surface.vertices[at(f, i)])];
     }
     bool exact = false;
     const int sign = certify_detail::orientation_sign(filter.data(), columns.data(), d, exact);
@@ -170,7 +181,7 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
         return refused = "surface: facet " + std::to_string(f) + " names a vertex or neighbour that does not exist", -kInfinity;
       }
     }
-    sigma[static_cast<std::size_t>(f)] = side(f, -1, nullptr);
+    sigma[static_cast<std::size_t>(f)] = side(f, -1, nullptr, nullptr);
     if (sigma[static_cast<std::size_t>(f)] == 0) {
       return refused = "surface: facet " + std::to_string(f) + " and the origin lie in one hyperplane", -kInfinity;
     }
@@ -197,21 +208,24 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     for (int i = 0; i < d; ++i) {
       if (same[at(f, i)] >= 0) continue;  // matched from the other side
       const std::int32_t g = surface.neighbours[at(f, i)];
-      std::array<int, 8> position{};  // where g's ridge vertices stand in f, in g's order
+      // g's ridge vertices in g's order stand at positions p in f; pi's inversions are, for each,
+      // the positions seen before it that are greater (bits of `seen` above p): their parity.
+      unsigned seen = 0, inversions = 0;
       int j = -1, q = 0;
       for (int b = 0; b < d; ++b) {
         const int p = where[static_cast<std::size_t>(surface.vertices[at(g, b)])];
-        if (p >= 0 && p != i) position[static_cast<std::size_t>(q++)] = p;
-        else j = j < 0 ? b : d;  // d: a second vertex of g off the ridge
+        if (p >= 0 && p != i) {
+          inversions ^= kParity[seen >> (p + 1)];
+          seen |= 1U << p, ++q;
+        } else {
+          j = j < 0 ? b : d;  // d: a second vertex of g off the ridge
+        }
       }
       if (g == f || j < 0 || j == d || q != d - 1 || surface.neighbours[at(g, j)] != f || same[at(g, j)] >= 0) {
         return refused = "surface: the ridge opposite vertex " + std::to_string(i) + " of facet " + std::to_string(f) +
                          " is not matched by facet " + std::to_string(g), -kInfinity;
       }
-      int parity = (i + j) % 2;
-      for (int a = 0; a + 1 < q; ++a) {
-        for (int c = a + 1; c < q; ++c) parity ^= position[static_cast<std::size_t>(a)] > position[static_cast<std::size_t>(c)] ? 1 : 0;
-      }
+      const int parity = static_cast<int>((static_cast<unsigned>(i + j) ^ inversions) & 1U);
       same[at(f, i)] = same[at(g, j)] = static_cast<std::int8_t>(parity);
     }
     for (int a = 0; a < d; ++a) where[static_cast<std::size_t>(surface.vertices[at(f, a)])] = -1;
@@ -245,11 +259,14 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
   for (int i = 0; i < d; ++i) {
     for (int c = 0; c < d; ++c) z[static_cast<std::size_t>(c)] += scaled.point(surface.vertices[at(chosen, i)])[c];
   }
+  // z scaled by a power of two (its cones' signs stay) to entries below 2, and its filter column.
+  Direction z_filter{};
+  const double* z_column = normalise(z.data(), d, z) && filter_column(z.data(), z.data(), d, z_filter.data()) ? z_filter.data() : nullptr;
   const auto cone_signs = [&](std::int32_t f, bool& inside, bool& outside) {  // z's barycentric signs
-    const int own = side(f, -1, nullptr);
+    const int own = side(f, -1, nullptr, nullptr);
     inside = true, outside = false;
     for (int i = 0; i < d; ++i) {
-      const int sign = side(f, i, z.data()) * own;
+      const int sign = side(f, i, z.data(), z_column) * own;
       inside = inside && sign > 0;
       outside = outside || sign < 0;
     }
@@ -281,6 +298,12 @@ Bracket certify(const Points& points, const Result& result) {
   scaled.e = s > 0.0 ? std::ilogb(s) : 0;
   scaled.points = points.unaryExpr([e = scaled.e](double v) { return std::ldexp(v, -e); });
   scaled.s = scaled.points.cwiseAbs().maxCoeff();
+  scaled.filter_points.resize(points.rows(), points.cols());
+  scaled.filter.resize(static_cast<std::size_t>(points.cols()));
+  for (Eigen::Index j = 0; j < points.cols(); ++j) {
+    double* out = scaled.filter_points.data() + d * j;
+    scaled.filter[static_cast<std::size_t>(j)] = filter_column(scaled.point(j), points.data() + d * j, d, out) ? out : nullptr;
+  }
 
   Direction y{};
   bool have_y = false;

@@ -62,33 +62,14 @@ int filtered_sign(Matrix<D>& a) {
   return product > 0.0 ? sign : -sign;
 }
 
-// The filter's matrix: each column as the scaled points give it, or, for a column whose largest
-// entry is below 2^-100, the exact coordinates scaled so that it lies in [1, 2) (each entry within
-// 2^-1075 of exact, in kTiny). Returns false for a zero column (a vertex at the origin).
+// The filter's sign, 0 when it cannot decide; its matrix holds the columns filter_column() gave.
 template <int D>
-bool filter_matrix(const double* const* scaled, const double* const* columns, Matrix<D>& a) {
-  for (int c = 0; c < D; ++c) {
-    double largest = 0.0;
-    for (int r = 0; r < D; ++r) largest = std::max(largest, std::abs(scaled[c][r]));
-    if (largest >= 0x1p-100) {  // |entries| < 2 and the bound's product cannot underflow
-      for (int r = 0; r < D; ++r) a[r][c] = scaled[c][r];
-      continue;
-    }
-    largest = 0.0;
-    for (int r = 0; r < D; ++r) largest = std::max(largest, std::abs(columns[c][r]));
-    if (largest == 0.0) return false;
-    const int e = std::ilogb(largest);
-    for (int r = 0; r < D; ++r) a[r][c] = std::ldexp(columns[c][r], -e);
-  }
-  return true;
-}
-
-// The filter's sign, 0 when it cannot decide; `zero` when a column is 0 (the sign is 0 exactly).
-template <int D>
-int filtered(const double* const* scaled, const double* const* columns, bool& zero) {
+int filtered(const double* const* filter) {
   Matrix<D> a;
-  zero = !filter_matrix<D>(scaled, columns, a);
-  return zero ? 0 : filtered_sign<D>(a);
+  for (int c = 0; c < D; ++c) {
+    for (int r = 0; r < D; ++r) a[r][c] = filter[c][r];
+  }
+  return filtered_sign<D>(a);
 }
 
 // The exact sign: each double is an integer times a power of two, so scaling column k by 2^-e_k
@@ -149,19 +130,36 @@ int exact_sign(const double* const* columns, int d) {
 
 }  // namespace
 
-int orientation_sign(const double* const* scaled, const double* const* columns, int d, bool& exact) {
-  bool zero = false;
+bool filter_column(const double* scaled, const double* exact, int d, double* out) {
+  double largest = 0.0;
+  for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(scaled[r]));
+  if (largest >= 0x1p-100) {  // |entries| < 2 and the bound's product cannot underflow
+    std::copy(scaled, scaled + d, out);
+    return true;
+  }
+  largest = 0.0;
+  for (int r = 0; r < d; ++r) largest = std::max(largest, std::abs(exact[r]));
+  if (largest == 0.0) return false;
+  const int e = std::ilogb(largest);
+  for (int r = 0; r < d; ++r) out[r] = std::ldexp(exact[r], -e);
+  return true;
+}
+
+int orientation_sign(const double* const* filter, const double* const* columns, int d, bool& exact) {
+  exact = false;
+  for (int c = 0; c < d; ++c) {
+    if (filter[c] == nullptr) return 0;  // a vertex at the origin
+  }
   int sign = 0;
   switch (d) {
-    case 2: sign = filtered<2>(scaled, columns, zero); break;
-    case 3: sign = filtered<3>(scaled, columns, zero); break;
-    case 4: sign = filtered<4>(scaled, columns, zero); break;
-    case 5: sign = filtered<5>(scaled, columns, zero); break;
-    case 6: sign = filtered<6>(scaled, columns, zero); break;
-    case 7: sign = filtered<7>(scaled, columns, zero); break;
-    default: sign = filtered<8>(scaled, columns, zero); break;
+    case 2: sign = filtered<2>(filter); break;
+    case 3: sign = filtered<3>(filter); break;
+    case 4: sign = filtered<4>(filter); break;
+    case 5: sign = filtered<5>(filter); break;
+    case 6: sign = filtered<6>(filter); break;
+    case 7: sign = filtered<7>(filter); break;
+    default: sign = filtered<8>(filter); break;
   }
-  if (zero) return exact = false, 0;  // a vertex at the origin
   exact = sign == 0;
   return exact ? exact_sign(columns, d) : sign;
 }
