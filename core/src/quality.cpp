@@ -266,6 +266,7 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
     }
   }
   result.skipped_points = std::move(run.skipped);
+  result.coned_dents = std::move(run.coned_dents);
   result.nearest_facet = run.nearest.vertices;
   result.nearest_normal = run.nearest.normal;
   result.nearest_offset = run.nearest.offset;
@@ -275,14 +276,17 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
 
 }  // namespace
 
-// Two choices of the engine the certificate can arbitrate, tried only for an answer built on a
+// Three choices of the engine the certificate can arbitrate, tried only for an answer built on a
 // hull that is not certified, keeping the narrowest bracket:
 // - the plane construction: exact planes for thin facets beyond refinement (the default) certify
 //   sets whose QR planes tilt into folds, and QR planes certify a few whose exact slivers the dent
 //   rules cannot repair (4 x 32 grasps on flat mesh faces, pqh bench --only meshes);
 // - the partial hull: a PQH run that set points aside and cannot prove its facet nearest gets the
 //   full hull (quickhull) instead, as pqh-fast falls through to the hull when Wolfe cannot decide
-//   (a 4 x 32 grasp on comments.off, pqh bench --only meshes, seed 1805002714758846451).
+//   (a 4 x 32 grasp on comments.off, pqh bench --only meshes, seed 1805002714758846451);
+// - the set-aside apexes: a run that set points aside cones the dents instead (Options::cone_dents),
+//   since an essential point set aside leaves the origin outside the hull of the others, and the
+//   certificate needs no convexity (docs/design.md, section 5.9).
 // Options::verify_lemma2 false (the paper's loop as printed, for study) is never run again.
 Result quality(const Points& points, Algorithm algorithm, const Options& options, Observer* observer) {
   Result result = run_once(points, algorithm, options, observer);
@@ -311,6 +315,11 @@ Result quality(const Points& points, Algorithm algorithm, const Options& options
   if (algorithm != Algorithm::quickhull) {
     try_instead(Algorithm::quickhull, options);
     try_instead(Algorithm::quickhull, other);
+  }
+  if (!result.skipped_points.empty() && !options.cone_dents) {
+    Options coned = options;
+    coned.cone_dents = true;
+    try_instead(algorithm, coned);
   }
   result.threshold = options.threshold;
   if (!std::isnan(options.threshold) && (result.status == Status::ok || result.status == Status::not_full_dimensional)) {

@@ -132,6 +132,7 @@ py::dict result_dict(const Result& result) {
     json["witness_weights"] = py::cast(result.witness_weights);
   }
   if (!result.skipped_points.empty()) json["skipped_points"] = py::cast(result.skipped_points);
+  if (!result.coned_dents.empty()) json["coned_dents"] = py::cast(result.coned_dents);
   if (!std::isnan(result.threshold)) {
     json["threshold"] = result.threshold;
     json["above"] = result.above.has_value() ? py::object(py::bool_(*result.above)) : py::object(py::none());
@@ -141,7 +142,7 @@ py::dict result_dict(const Result& result) {
 }
 
 // Pickle state: every field a Result attribute exposes, in a fixed order (the hull is not kept).
-constexpr int kStateVersion = 2;
+constexpr int kStateVersion = 3;
 
 py::tuple result_state(const Result& r) {
   const std::vector<double> normal(r.nearest_normal.data(), r.nearest_normal.data() + r.nearest_normal.size());
@@ -151,11 +152,12 @@ py::tuple result_state(const Result& r) {
                         r.nearest_offset, r.witness_indices, r.witness_weights, r.definition4_distance,
                         py::make_tuple(r.stats.points_added, r.stats.hyperplanes_created, r.stats.distance_tests,
                                        r.stats.iterations, r.stats.terminated_early, r.stats.seconds),
-                        r.skipped_points, r.threshold, r.above.has_value() ? (*r.above ? 1 : 0) : -1, r.stopped_by);
+                        r.skipped_points, r.threshold, r.above.has_value() ? (*r.above ? 1 : 0) : -1, r.stopped_by,
+                        r.coned_dents);
 }
 
 Result result_from_state(const py::tuple& state) {
-  if (state.size() != 23 || state[0].cast<int>() != kStateVersion) throw py::value_error("pqh.Result: unknown pickle state");
+  if (state.size() != 24 || state[0].cast<int>() != kStateVersion) throw py::value_error("pqh.Result: unknown pickle state");
   Result r;
   r.status = status_named(state[1].cast<std::string>());
   r.message = state[2].cast<std::string>();
@@ -186,6 +188,7 @@ Result result_from_state(const py::tuple& state) {
   r.threshold = state[20].cast<double>();
   if (const int above = state[21].cast<int>(); above >= 0) r.above = above == 1;
   r.stopped_by = state[22].cast<std::string>();
+  r.coned_dents = state[23].cast<std::vector<std::int32_t>>();
   return r;
 }
 
@@ -224,6 +227,7 @@ void bind_result(py::module_& module) {
       .def_property_readonly("definition4_distance", [](const Result& r) { return r.definition4_distance; })
       .def_property_readonly("seconds", [](const Result& r) { return r.stats.seconds; })
       .def_property_readonly("skipped_points", [](const Result& r) { return index_array(r.skipped_points); })
+      .def_property_readonly("coned_dents", [](const Result& r) { return index_array(r.coned_dents); })
       .def_property_readonly("threshold", [](const Result& r) { return r.threshold; },
                              "The threshold asked (NaN: none)")
       .def_property_readonly("above", [](const Result& r) -> py::object {

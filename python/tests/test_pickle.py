@@ -18,7 +18,7 @@ def sets():
 def same_result(a, b, drop=()):
     assert type(a) is type(b) is pqh.Result
     assert comparable(a.to_dict(), drop) == comparable(b.to_dict(), drop)
-    for name in ("nearest_facet", "nearest_normal", "witness_indices", "witness_weights", "skipped_points"):
+    for name in ("nearest_facet", "nearest_normal", "witness_indices", "witness_weights", "skipped_points", "coned_dents"):
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
     assert a.nearest_offset == b.nearest_offset and a.message == b.message
     assert repr(a) == repr(b)

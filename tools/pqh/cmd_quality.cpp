@@ -46,6 +46,7 @@ nlohmann::json to_json(const Result& result) {
     json["witness_weights"] = result.witness_weights;
   }
   if (!result.skipped_points.empty()) json["skipped_points"] = result.skipped_points;
+  if (!result.coned_dents.empty()) json["coned_dents"] = result.coned_dents;
   if (!std::isnan(result.threshold)) {
     json["threshold"] = result.threshold;
     json["above"] = result.above.has_value() ? nlohmann::json(*result.above) : nlohmann::json(nullptr);

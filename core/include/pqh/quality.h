@@ -70,6 +70,12 @@ struct Options {
   /// with the other choice when the first run's answer is not certified, and keeps the narrower
   /// bracket: each choice has inputs only the other certifies (docs/design.md, section 5.2).
   bool exact_thin_planes{true};
+  /// An apex whose cone the dent rule cannot make convex is coned anyway (true) instead of set
+  /// aside (false, skip_apex). The certificate needs no convexity (docs/design.md, section 6), so
+  /// an essential point set aside is what costs the answer: quality() runs again with true when
+  /// the first run set points aside and its answer is not certified, and keeps the narrower
+  /// bracket (docs/design.md, section 5.9). Result::coned_dents lists the apexes coned so.
+  bool cone_dents{false};
   /// Flatness is the contract's affine_rank() < d; it is asked only when the greedy initial simplex
   /// has a height below flat_check_factor * max(n, d) * u * s, since a simplex of heights h bounds
   /// the centred matrix's smallest singular value from below by ~h / d and affine_rank's threshold
@@ -172,6 +178,10 @@ struct Result {
   /// core/src/hull/expand.h, skip_apex); usually empty. The hull is that of the other points; the
   /// certificate counts every point, so the bracket covers what the skipped ones could change.
   std::vector<std::int32_t> skipped_points;
+  /// Apexes coned over a dent the rule could not repair (Options::cone_dents); usually empty. The
+  /// hull may be concave at their cones, which check_hull() reports when the dent exceeds its
+  /// tolerance.
+  std::vector<std::int32_t> coned_dents;
   /// Options::threshold as asked (NaN: none).
   double threshold{std::numeric_limits<double>::quiet_NaN()};
   /// With a threshold: true when the proved bracket puts Q above it (lower_bound > threshold),

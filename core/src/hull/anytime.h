@@ -94,6 +94,7 @@ bool Engine<D>::probe(EngineOutput& output) {
   output.witness_normal = Eigen::Map<const Eigen::VectorXd>(best_direction_.data(), D);
   if (bracket.lower_source == "surface") output.surface = std::move(surface);
   output.skipped = skipped_;
+  output.coned_dents = coned_dents_;
   output.definition4_distance = std::numeric_limits<double>::quiet_NaN();
   if (input_.options.keep_hull) output.hull = export_hull(true);
   stats_.terminated_early = true;

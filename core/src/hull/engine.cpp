@@ -177,6 +177,7 @@ EngineOutput Engine<D>::run() {
     refit_nearest(nearest, nearest_reach, output, open);
   }
   output.skipped = skipped_;
+  output.coned_dents = coned_dents_;
   // An outside ending on a facet whose negative offset is rounding, while every facet's floor
   // certifies the origin inside: the inside bracket of the refitted facet. A 4-D cube nudged by
   // 6e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) whose offset,

@@ -57,6 +57,7 @@ struct EngineOutput {
   double flat_width{0.0};
   Facet nearest;             ///< inside: the Lemma 2 facet; outside: the most negative offset
   std::vector<std::int32_t> skipped;  ///< the skipped apexes
+  std::vector<std::int32_t> coned_dents;  ///< apexes coned over a dent (Options::cone_dents)
   double definition4_distance{0.0};
   Stats stats;
   std::vector<Facet> hull;   ///< filled when Options::keep_hull
@@ -239,6 +240,7 @@ class Engine final : public PartialHull {
   bool strict_dents_{true};   ///< this attempt of expand() absorbs at a dent beyond eps
   bool eps_absorbed_{false};  ///< it absorbed a facet for a dent within the thickness
   std::vector<std::int32_t> skipped_;  ///< apexes skip_apex set aside, and points rescue_coplanar did
+  std::vector<std::int32_t> coned_dents_;  ///< apexes coned over a dent (Options::cone_dents)
   std::vector<bool> rescued_;          ///< points rescue_coplanar moved once (sized on first use)
   // anytime.h
   bool anytime_{false};            ///< a threshold, max_expansions or an observer that wants bounds

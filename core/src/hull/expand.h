@@ -31,15 +31,19 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
     do {
       grow_visible(apex);
     } while (build_horizon(apex));
-    const bool skip = !horizon_.empty() && (pinched_ || dented_ || loses_a_vertex());
+    const bool loses = !horizon_.empty() && !pinched_ && loses_a_vertex();
+    const bool skip = !horizon_.empty() && (pinched_ || dented_ || loses);
     if (strict_dents_ && eps_absorbed_ && (skip || horizon_.empty())) {
       for (const std::int32_t slot : visible_) arena_[slot].visible = false;
       continue;
     }
-    if (skip) {
+    // Options::cone_dents: a dent alone (the horizon closed, no vertex lost) is coned as it is.
+    const bool cone_the_dent = skip && input_.options.cone_dents && !pinched_ && !loses;
+    if (skip && !cone_the_dent) {
       skip_apex(facet, apex);
       return true;
     }
+    if (cone_the_dent) coned_dents_.push_back(apex);
     break;
   }
   if (horizon_.empty() || !build_cone(apex, output)) {
