@@ -264,9 +264,23 @@ void sharpen_certificate(const Points& q, Corral& corral) {
   probe_opposed_points(q, corral);
 }
 
+// A start names at least one point, each at most once.
+bool valid_start(const std::vector<std::int32_t>& start, Eigen::Index n) {
+  if (start.empty()) return false;
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    if (start[i] < 0 || start[i] >= n) return false;
+    if (std::find(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(i), start[i]) !=
+        start.begin() + static_cast<std::ptrdiff_t>(i)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
-MinNormResult min_norm_point(const Points& points, const MinNormOptions& options) {
+MinNormResult min_norm_point(const Points& points, const MinNormOptions& options,
+                             const std::vector<std::int32_t>& start) {
   MinNormResult result;
   if (const Outcome valid = validate_points(points); !valid.is_ok()) {
     result.status = valid.status;
@@ -289,7 +303,13 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   const double scaled_s = std::ldexp(s, -exponent);
 
   Corral corral;
-  {
+  if (valid_start(start, n)) {
+    corral.indices = start;
+    corral.weights.assign(start.size(), 1.0 / static_cast<double>(start.size()));
+    update_point(q, corral);  // the barycentre, inside the start's hull, where minor cycles begin
+    if (!minor_cycles(q, options, corral)) corral = Corral{};
+  }
+  if (corral.indices.empty()) {
     Eigen::Index nearest = 0;
     q.colwise().squaredNorm().minCoeff(&nearest);
     result.distance_tests += n;

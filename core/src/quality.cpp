@@ -248,12 +248,21 @@ Result run_once(const Points& points, Algorithm algorithm, const Options& option
       break;
     case Ending::outside: {
       // The true outside distance is the min-norm point's (DESIGN.md), not a facet offset.
-      const MinNormResult nearest = have_min_norm ? decided : min_norm_point(points);
+      MinNormResult nearest = have_min_norm ? decided : min_norm_point(points);
       if (!have_min_norm) result.stats.distance_tests += nearest.distance_tests;
       if (nearest.status != Status::ok) {
         result.status = nearest.status;
         result.message = "min-norm point: " + nearest.message;
         return finish();
+      }
+      // Wolfe's steps from the nearest point shrink |x|^2 by about gap^2 / s^2, which rounding
+      // hides when the origin lies within about sqrt(u) s of conv(P): the run can stall on a face
+      // far from the answer. Started on the hull's facet nearest the origin instead, it begins on
+      // the face that holds the answer; the narrower of the two certificates is kept.
+      if (nearest.error_bound > options.decision_band_factor * s && !run.nearest.vertices.empty()) {
+        const MinNormResult from_facet = min_norm_point(points, {}, run.nearest.vertices);
+        result.stats.distance_tests += from_facet.distance_tests;
+        if (from_facet.status == Status::ok && from_facet.error_bound < nearest.error_bound) nearest = from_facet;
       }
 #if PQH_MUTANT_outside_sign  // mutant: the outside quality with the inside sign
       result.quality = nearest.distance;

@@ -138,6 +138,39 @@ TEST(MinNormPoint, ShiftedSquare2D) {
   EXPECT_EQ(r.indices, (std::vector<std::int32_t>{0, 3}));
 }
 
+// A start is the first corral: from the far edge (1, 2) or from the whole square, minor cycles
+// and major cycles still end at the nearest edge (0, 3); from that edge the run has no step left.
+TEST(MinNormPoint, StartOnAnyFaceEndsAtTheSameMinNormPoint) {
+  const Points p = columns({{1.5, -0.5}, {2.5, -0.5}, {2.5, 0.5}, {1.5, 0.5}});
+  for (const std::vector<std::int32_t>& start :
+       {std::vector<std::int32_t>{1, 2}, std::vector<std::int32_t>{2}, std::vector<std::int32_t>{0, 1, 2}}) {
+    const MinNormResult r = min_norm_point(p, {}, start);
+    expect_well_formed(p, r);
+    EXPECT_NEAR(r.distance, 1.5, kHandTolerance) << "start " << start[0];
+    EXPECT_EQ(r.indices, (std::vector<std::int32_t>{0, 3})) << "start " << start[0];
+  }
+  const MinNormResult on_the_answer = min_norm_point(p, {}, {3, 0});
+  expect_well_formed(p, on_the_answer);
+  EXPECT_EQ(on_the_answer.iterations, 0);
+  EXPECT_NEAR(on_the_answer.distance, 1.5, kHandTolerance);
+}
+
+// A start naming a point twice, no point, or affinely dependent points (three on a line in 2-D)
+// is not a corral: the run starts from the nearest point, and gives what it gives without a start.
+TEST(MinNormPoint, InvalidStartFallsBackToTheNearestPoint) {
+  const Points p = columns({{1.5, -0.5}, {2.5, -0.5}, {2.5, 0.5}, {1.5, 0.5}, {2.0, -0.5}});
+  const MinNormResult plain = min_norm_point(p);
+  for (const std::vector<std::int32_t>& start :
+       {std::vector<std::int32_t>{1, 1}, std::vector<std::int32_t>{0, 5}, std::vector<std::int32_t>{-1},
+        std::vector<std::int32_t>{0, 4, 1}}) {
+    const MinNormResult r = min_norm_point(p, {}, start);
+    expect_well_formed(p, r);
+    EXPECT_EQ(r.distance, plain.distance) << "start of " << start.size();
+    EXPECT_EQ(r.indices, plain.indices) << "start of " << start.size();
+    EXPECT_EQ(r.iterations, plain.iterations) << "start of " << start.size();
+  }
+}
+
 TEST(MinNormPoint, TriangleAroundOriginGivesZeroWithinBound) {
   const Points p = columns({{1, 0}, {-1, 1}, {-1, -1}});
   const MinNormResult r = min_norm_point(p);

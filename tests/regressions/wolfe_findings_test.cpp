@@ -150,5 +150,25 @@ TEST(WolfeRegression, HullFreeZeroWithinTheBandFallsThroughToTheHull) {
   EXPECT_LT(fast.quality, 0.0);
 }
 
+// 16 points of a 4-D cube nudged by up to 1e-8 (s = 1), the origin 4.57e-9 outside, nearest to a
+// facet's interior (support 0, 1, 4, 12, two of its weights about 1e-10). From the nearest point
+// Wolfe reaches the edge 12-15 at 9.9e-9 and stalls: each most opposed point would enter with a
+// weight near 1e-16 and leave again, and no probe finds the facet. Every algorithm answered
+// -9.9e-9, uncertified, with the bracket [-9.9e-9, -4.57e-9] proved. Started on the hull's facet
+// nearest the origin (min_norm_point's `start`), Wolfe ends on that facet with the exact distance.
+TEST(WolfeRegression, OriginJustOutsideANudgedCubeIsReachedFromTheNearestFacet) {
+  const Points points = decoded("corpus/lemmas/regression-nudged-4d-cube-origin-just-outside.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  ASSERT_EQ(exact.status, Status::ok);
+  ASSERT_LT(exact.quality, -1e-9 * s) << "the premise: a decision owed";
+  ASSERT_GT(min_norm_point(points).error_bound, 1e-9 * s) << "the premise: from the nearest point Wolfe stalls";
+  const MinNormResult from_facet = min_norm_point(points, {}, {12, 1, 0, 4});
+  ASSERT_EQ(from_facet.status, Status::ok);
+  EXPECT_LT(from_facet.error_bound, 1e-12 * s) << "the facet start had not reached the answer";
+  EXPECT_NEAR(from_facet.distance, -exact.quality, 1e-15);
+  expect_exact_and_certified(points, exact);
+}
+
 }  // namespace
 }  // namespace pqh

@@ -55,13 +55,18 @@ struct MinNormResult {
   std::int64_t distance_tests{0};      ///< dot products x . p_j evaluated
 };
 
-/// Wolfe's algorithm on the columns of `points`. Works for any n >= 1 and flat sets. The points are
+/// Wolfe's algorithm on the columns of `points`. Works for any n >= 1 and flat sets. The first
+/// corral is the point nearest the origin, or, when `start` names distinct points, their affine
+/// minimiser brought into their hull by minor cycles (a hull facet near the min-norm point: the run
+/// then begins on the face that holds it). A `start` that is affinely dependent or names no point
+/// falls back to the nearest point. The points are
 /// scaled internally by 2^-ilogb(s), so 1e+-150 inputs neither overflow nor underflow
 /// and scaling the input by 2^k scales every output by exactly 2^k (while no entry is subnormal).
 /// @return status ok, invalid_input for a bad matrix, iteration_limit (the cap was hit; the result
 ///         is the best point found, with an honest error_bound), or numerical_failure (the distance
 ///         overflows: s above about 6e307).
-MinNormResult min_norm_point(const Points& points, const MinNormOptions& options = {});
+MinNormResult min_norm_point(const Points& points, const MinNormOptions& options = {},
+                             const std::vector<std::int32_t>& start = {});
 
 /// Tolerance of affine_rank().
 struct AffineRankOptions {
