@@ -42,5 +42,28 @@ TEST(HullRegression, CoplanarFacetBridgesToVisibleOnes) {
   expect_valid_hulls("corpus/quality_diff/regression-coplanar-facet-bridges-visible.bin");
 }
 
+// 6-D sets with many near coplanarities. In the first (24 points, s = 1.88, origin outside) an apex
+// lies 1e-13 above a belt of facets (eps 1e-14, within their thickness) and 0.0129 beyond a facet
+// behind it; a search that bridged one coplanar facet stopped at the belt, and the cone left the
+// apex 0.0129 beyond that facet in every hull-building algorithm. In the other two (24 points,
+// s = 0.0234, exact Q 4.707e-6; 23 points, exact Q 3.879) the search stopped short in the same way,
+// the horizon it found was dented, and the apex, which the origin needs, was set aside: the first
+// answered 0, uncertified, in quickhull, pqh and pqh-heap; the second was certified only by coning
+// the dent (Options::cone_dents) in a rerun. A chain of facets the apex lies above by more than eps
+// bridges the search (Engine::bridges, expand.h); in the last two nothing is set aside or coned.
+TEST(HullRegression, CoplanarBeltBridgesToAHiddenVisibleFacet) {
+  expect_valid_hulls("corpus/quality_diff/regression-coplanar-belt-hides-a-visible-facet.bin");
+  for (const char* file : {"corpus/quality_diff/regression-coplanar-belt-answer-zero.bin",
+                           "corpus/lemmas/regression-coplanar-belt-essential-apex.bin"}) {
+    expect_valid_hulls(file);
+    const Points points = decoded(file);
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap}) {
+      const Result result = quality(points, algorithm);
+      EXPECT_TRUE(result.skipped_points.empty()) << file << " " << to_string(algorithm);
+      EXPECT_TRUE(result.coned_dents.empty()) << file << " " << to_string(algorithm);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pqh

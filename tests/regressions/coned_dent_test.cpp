@@ -10,16 +10,15 @@
 namespace pqh {
 namespace {
 
-// Four sets (6-D with 24 points, two of them with a duplicate pair and coordinates of 1e-14 and
-// 1e-316; 4-D with 16 points in five near-duplicate pairs; 6-D with 24 points at s = 1.8e-4 in
-// three near-duplicate pairs) whose exact Q is 0.882, 3.88, 0.00119 and 3.7e-8. Adding one or more
+// Three sets (6-D with 24 points, a duplicate pair and coordinates of 1e-14 and 1e-316; 4-D with
+// 16 points in five near-duplicate pairs; 6-D with 24 points at s = 1.8e-4 in three near-duplicate
+// pairs) whose exact Q is 0.882, 0.00119 and 3.7e-8. Adding one or more
 // of their points makes a dent that no absorption repairs, and each such point is essential: the
 // hull of the others leaves the origin outside (the first set: exact Q -1.06 without point 14).
 // Set aside, every algorithm answered 0, uncertified. Coned over the dent, the winding-number
 // certificate, which needs no convexity, proves the exact answer.
 TEST(ConedDentRegression, EssentialApexBehindADentIsConedAndTheAnswerCertified) {
   for (const char* file : {"corpus/lemmas/regression-essential-apex-behind-a-dent-6d-1.bin",
-                           "corpus/lemmas/regression-essential-apex-behind-a-dent-6d-2.bin",
                            "corpus/lemmas/regression-essential-apexes-behind-dents-4d.bin",
                            "corpus/quality_diff/regression-essential-apexes-behind-dents-6d.bin"}) {
     const Points points = decoded(file);

@@ -37,6 +37,8 @@ struct FacetRecord {
   double apex_distance{0.0};  ///< distance of the current apex, valid when mark == stamp
   std::uint32_t generation{0};  ///< bumped on release, so queue and heap entries can go stale
   std::uint32_t mark{0};        ///< expansion stamp of the last visibility test
+  std::uint32_t bridge_mark{0};  ///< Engine::bridges: the search that last reached this facet
+  std::uint32_t bridge_dead{0};  ///< Engine::bridges: the expansion stamp at which no search from here found a bridge
   bool visible{false};
   bool live{false};
 };

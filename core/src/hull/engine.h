@@ -196,6 +196,8 @@ class Engine final : public PartialHull {
   /// Options::refine_thickness_factor * s, so facet_plane() refines its plane (refined_plane.h).
   double refine_aspect_{0.0};
   std::uint32_t stamp_{0};
+  std::uint32_t bridge_stamp_{0};
+  std::vector<std::int32_t> bridge_path_;  ///< bridges(): the coplanar facets one search reached
   std::int64_t nonpositive_facets_{0};  ///< live facets with offset <= 0 (Lemma 1's loop, lines 4-8)
   std::int64_t outside_facets_{0};      ///< live facets with a non-empty outside set
   // QuickHull's selection: facets with outside points in creation order (slot, generation).

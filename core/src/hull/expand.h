@@ -96,18 +96,35 @@ void Engine<D>::grow_visible(std::int32_t apex) {
 // one by 3.04e-12 at a thickness of 1e-12 and a check tolerance of 1.6e-12
 // (corpus/quality_diff/regression-coplanar-facet-bridges-visible.bin). So such a facet is made
 // visible (absorbed) when the apex lies above it by more than eps, where the sign is not rounding
-// and exact QuickHull sees it too, and beyond a facet across one of its other ridges (not yet
-// tested this expansion) by more than that facet's thickness; the search then goes on through it.
+// and exact QuickHull sees it too, and a chain of such facets, none tested yet this expansion,
+// leads from it to a facet the apex lies beyond by more than that facet's thickness; the search
+// then goes on through it. The chain can be long: on a 6-D set of 24 points with many near
+// coplanarities, a belt of facets the apex lay 1e-13 above (eps 1e-14) hid one it lay 0.0129
+// beyond, and the cone left it there (corpus/quality_diff/regression-coplanar-belt-hides-a-visible-facet.bin).
+// A search that finds no such facet marks every facet it reached (bridge_dead): facets only get
+// tested, never untested, as the expansion goes on, so no later search from them can succeed.
 template <int D>
 bool Engine<D>::bridges(std::int32_t slot, std::int32_t apex) {
-  const FacetRecord<D>& facet = arena_[slot];
-  if (!(facet.apex_distance > eps_)) return false;
+  FacetRecord<D>& facet = arena_[slot];
+  if (!(facet.apex_distance > eps_) || facet.bridge_dead == stamp_) return false;
   if (static_cast<std::int64_t>(visible_.size()) + 1 >= arena_.live_count()) return false;
-  for (int i = 0; i < D; ++i) {
-    const FacetRecord<D>& far = arena_[facet.neighbours[static_cast<std::size_t>(i)]];
-    if (far.mark == stamp_) continue;
-    if (distance(far, apex) > far.thickness) return true;
+  ++bridge_stamp_;
+  bridge_path_.clear();
+  bridge_path_.push_back(slot);
+  facet.bridge_mark = bridge_stamp_;
+  for (std::size_t head = 0; head < bridge_path_.size(); ++head) {
+    const FacetRecord<D>& from = arena_[bridge_path_[head]];
+    for (int i = 0; i < D; ++i) {
+      const std::int32_t next = from.neighbours[static_cast<std::size_t>(i)];
+      FacetRecord<D>& far = arena_[next];
+      if (far.mark == stamp_ || far.bridge_mark == bridge_stamp_ || far.bridge_dead == stamp_) continue;
+      far.bridge_mark = bridge_stamp_;
+      const double height = distance(far, apex);
+      if (height > far.thickness) return true;
+      if (height > eps_) bridge_path_.push_back(next);
+    }
   }
+  for (const std::int32_t seen : bridge_path_) arena_[seen].bridge_dead = stamp_;
   return false;
 }
 
