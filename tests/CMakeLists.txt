@@ -32,10 +32,12 @@ pqh_add_tests_in(core LIBS pqh_core pqh_qhull_peer)
 # White-box: the hull engine's own headers (header-only geometry).
 target_include_directories(core_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(core_certify_orientation_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(core_certify_rounding_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(core_facet_plane_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The certificate's tests check its bounds in exact rationals.
 target_link_libraries(core_certify_test PRIVATE gmpxx gmp)
 target_link_libraries(core_certify_orientation_test PRIVATE gmpxx gmp)
+target_link_libraries(core_certify_rounding_test PRIVATE gmpxx gmp)
 target_link_libraries(core_facet_plane_test PRIVATE gmpxx gmp)
 # The true-cone bracket is checked against exact qualities of finer pyramids.
 target_link_libraries(core_cone_bracket_test PRIVATE pqh_oracle)

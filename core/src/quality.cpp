@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "certify/rounding.h"
 #include "flat.h"
 #include "hull/engine.h"
 #include "pqh/certify.h"
@@ -102,8 +103,10 @@ void settle(const Points& points, double s, const Options& options, const MinNor
   if (bracket.lower <= 0.0 && bracket.upper >= 0.0) quality = 0.0;  // the sign is not proved
   result.quality = quality;
   result.force_closure = quality > 0.0;
-  // Rounded up: the exact difference of two doubles lies below the next double of the computed one.
-  result.error_bound = std::nextafter(std::max(quality - bracket.lower, bracket.upper - quality), INFINITY);
+  // Rounded up, and exact where the difference is: at subnormal scales a spacing added for a rounding
+  // that did not happen would leave every answer uncertified against a band of one spacing.
+  result.error_bound = std::max(certify_detail::difference_up(quality, bracket.lower),
+                                certify_detail::difference_up(bracket.upper, quality));
   const double tolerance = std::max(options.decision_band_factor * s, std::numeric_limits<double>::denorm_min());
   result.certified = bracket.lower <= bracket.upper && result.error_bound <= tolerance;
 }

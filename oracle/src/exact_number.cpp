@@ -163,6 +163,12 @@ double to_nearest_double(const mpq_class& value) {
   return mpfr_get_d(q.get(), MPFR_RNDN);
 }
 
+double sum_up(double a, double b) {
+  const double r = a + b;
+  if (!std::isfinite(r) || !std::isfinite(a) || !std::isfinite(b)) return r;
+  return to_rational(r) < to_rational(a) + to_rational(b) ? std::nextafter(r, std::numeric_limits<double>::infinity()) : r;
+}
+
 double distance_to_sqrt(double a, const mpq_class& b) {
   Real root(kWorkingPrecision);
   mpfr_set_q(root.get(), b.get_mpq_t(), MPFR_RNDN);

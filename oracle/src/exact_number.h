@@ -68,6 +68,10 @@ double to_nearest_double(const mpq_class& value);
 /// |a - sqrt(b)| for a double a and rational b >= 0, rounded up to a double: a measured error.
 double distance_to_sqrt(double a, const mpq_class& b);
 
+/// a + b rounded up to a double, decided exactly: the computed sum, or its next double when the
+/// sum rounded down. A sum that is exact (every subnormal one is) gains no spacing.
+double sum_up(double a, double b);
+
 /// Sign of an mpz/mpq as -1, 0, +1.
 inline int sign_of(const mpz_class& x) { return sgn(x); }
 inline int sign_of(const mpq_class& x) { return sgn(x); }

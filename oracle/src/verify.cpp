@@ -259,7 +259,7 @@ class Checker {
       const double offset = plane.offset_sign >= 0 ? detail::sqrt_directed(plane.offset2, true)
                                                    : -detail::sqrt_directed(plane.offset2, false);
       const double violation = detail::sqrt_directed(plane.violation2, true);
-      verdict_.upper_bound = violation > 0.0 ? std::nextafter(offset + violation, kInfinity) : offset;
+      verdict_.upper_bound = detail::sum_up(offset, violation);
     }
     const std::string interior = interior_certificate();
     if (interior.empty()) {
@@ -547,7 +547,7 @@ class Checker {
     // (corpus/lemmas/regression-zero-claim-facet-bracket.bin).
     const double offset = plane.offset_sign >= 0 ? detail::sqrt_directed(plane.offset2, true)
                                                  : -detail::sqrt_directed(plane.offset2, false);
-    const double upper = std::nextafter(offset + detail::sqrt_directed(plane.violation2, true), kInfinity);
+    const double upper = detail::sum_up(offset, detail::sqrt_directed(plane.violation2, true));
     verdict_.upper_bound = upper;
     const std::string text = "the nearest facet's plane, moved out to support every point, puts Q <= " + number(upper);
     if (upper > verdict_.tolerance) {

@@ -98,5 +98,16 @@ TEST(ExactNumber, DistanceToASquareRoot) {
   EXPECT_LE(error, std::ldexp(1.0, -53));  // within half an ulp of 1.41...
 }
 
+// verify()'s upper bounds add an offset and a violation: rounded up only where the sum rounded
+// down, so a subnormal sum (always exact) gains no spacing against a tolerance of one.
+TEST(ExactNumber, SumUpStepsOnlyWhenTheSumRoundedDown) {
+  const double spacing = std::numeric_limits<double>::denorm_min();
+  EXPECT_EQ(sum_up(spacing, 0.0), spacing);
+  EXPECT_EQ(sum_up(spacing, spacing), 2 * spacing);
+  EXPECT_EQ(sum_up(1.0, 0x1p-60), std::nextafter(1.0, 2.0)) << "1 + 2^-60 rounds down to 1";
+  EXPECT_EQ(sum_up(1.0, -0x1p-60), 1.0) << "1 - 2^-60 rounds up to 1";
+  EXPECT_EQ(sum_up(-1.0, -0x1p-60), -1.0) << "-1 - 2^-60 rounds up to -1";
+}
+
 }  // namespace
 }  // namespace pqh::oracle::detail

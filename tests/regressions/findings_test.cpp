@@ -221,6 +221,35 @@ TEST(Regression, SubnormalScaleAgreementKeepsOneSpacing) {
   }
 }
 
+// 2-D sets at s ~ 1e-316 whose points lie near a line through the origin (the answer 0), and one
+// point at (2^-1074, -2^-1074), 1.41 spacings outside. At these scales the band is one spacing, and
+// the bracket's two roundings must add none beyond it: the error bound is the exact difference
+// where the subtraction is exact (every subnormal one is), and an end scaled back below 2^-1022 is
+// stepped outward only when its nearest double lay inward. A spacing added by either left the
+// answer two spacings wide, uncertified; the single point got the upper end -0 and so an answer
+// of 0 against the exact -1.41 spacings. verify() rounds its own sums the same way.
+TEST(Regression, SubnormalBracketsAreOneSpacingWide) {
+  std::vector<std::string> files = {"corpus/quality_diff/regression-subnormal-single-point-outside.bin"};
+  for (int i = 1; i <= 7; ++i) {
+    files.push_back("corpus/quality_diff/regression-subnormal-near-collinear-zero-claim-" + std::to_string(i) + ".bin");
+  }
+  for (const std::string& file : files) {
+    const Points points = decoded(file);
+    ASSERT_LT(points.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min()) << file << ": the premise, subnormal data";
+    const oracle::ExactResult exact = oracle::exact_quality(points);
+    for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+      const std::string name = file + " " + std::string(to_string(algorithm));
+      const Result result = quality(points, algorithm);
+      EXPECT_TRUE(result.certified) << name << ": [" << result.lower_bound << ", " << result.upper_bound << "]";
+      EXPECT_LE(result.error_bound, std::numeric_limits<double>::denorm_min()) << name;
+      const oracle::Agreement agreement = oracle::compare(points, result, exact);
+      EXPECT_TRUE(agreement.agree) << name << "\n" << failures(agreement.findings);
+      const oracle::Verdict verdict = oracle::verify(points, result);
+      EXPECT_TRUE(verdict.ok) << name << "\n" << failures(verdict.findings);
+    }
+  }
+}
+
 // 8 points in 3-D, point-symmetric with collinear triples through the centre, whose nearest face
 // holds five points and two more lie within 1e-9 of it. A major cycle can fail to lower |x|^2 in
 // doubles (the decrease is about gap^2); stopping there leaves a certified width of 2.4e-9 s, and

@@ -28,6 +28,17 @@ inline double up(double x) {
 }
 inline double down(double x) { return -up(-x); }
 
+/// a - b rounded up to a double. The rounding error of one subtraction is itself a double,
+/// recovered exactly by Knuth's TwoSum, so the next double is taken only when the computed
+/// difference lies below the exact one; a difference that is exact (every subnormal one is) stays.
+inline double difference_up(double a, double b) {
+  const double r = a - b;
+  if (!std::isfinite(r)) return r;
+  const double taken = r - a;
+  const double error = (a - (r - taken)) + (-b - taken);
+  return error > 0.0 ? up(r) : r;
+}
+
 /// At least gamma_k = k u / (1 - k u): |fl(sum of k products) - exact| <= gamma_k sum |terms|.
 /// For k <= 2^30, k u is exact and k u (1 + 2^-20), rounded, still exceeds k u (1 + 2 k u).
 inline double gamma(double k) {
@@ -36,6 +47,8 @@ inline double gamma(double k) {
 
 /// 2^e v rounded outward: toward -inf (lower = true) or +inf. Exact unless the result leaves the
 /// normal range; an end that overflows toward the inside of the bracket becomes the largest double.
+/// A subnormal result is rounded to nearest first and stepped only when that went inward: scaled
+/// back by 2^-e (exact) it is compared with v.
 inline double unscale(double v, int e, bool lower) {
   if (e == 0 || !std::isfinite(v)) return v;
   double r = std::ldexp(v, e);
@@ -44,7 +57,8 @@ inline double unscale(double v, int e, bool lower) {
     if (lower) return r > 0 ? largest : r;
     return r < 0 ? -largest : r;
   }
-  if (std::ldexp(r, -e) != v) r = lower ? down(r) : up(r);
+  const double back = std::ldexp(r, -e);
+  if (lower ? back > v : back < v) r = lower ? down(r) : up(r);
   return r;
 }
 
