@@ -8,12 +8,16 @@
 //           clear -> each coordinate is 8 bytes, a little-endian IEEE double (NaN/Inf possible);
 //           bits 1..7: a power-of-two exponent e = byte >> 1, the grid is scaled by 2^(e - 64)
 //   then n = min(max_points, rest / bytes per point) points, coordinate by coordinate.
+//
+// grasp_diff's bytes are a grasp instead: object, contacts, k, mu, model, wrench set, torque-scale
+// exponent, then a 64-bit seed for sample_grasp() (decode_grasp()).
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "pqh/points.h"
+#include "pqh/wrench.h"
 
 namespace pqh::fuzz {
 
@@ -27,5 +31,18 @@ Points decode_points(const std::uint8_t* data, std::size_t size, const CodecLimi
 
 /// Encodes points as raw doubles (byte 1 = 0); the result decodes back to the same bits.
 std::vector<std::uint8_t> encode_points(const Points& points, const CodecLimits& limits = {});
+
+/// The most wrenches a grasp_diff Minkowski set may have: in 6-D the hulls, and so every check,
+/// grow fast with n (two contacts of k <= 8 edges fit).
+inline constexpr std::int64_t kMaxMinkowskiPoints = 64;
+
+/// A grasp_diff input: whether the bytes name a grasp (at least the 7 header bytes), whether it is
+/// a Minkowski set, and its wrenches from build_wrenches() (refused past kMaxMinkowskiPoints).
+struct GraspInput {
+  bool usable{false};
+  bool minkowski{false};
+  WrenchResult wrenches;
+};
+GraspInput decode_grasp(const std::uint8_t* data, std::size_t size);
 
 }  // namespace pqh::fuzz

@@ -33,6 +33,13 @@ inline Points decoded(const std::string& relative) {
   return fuzz::decode_points(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
 }
 
+// A grasp_diff file's wrenches, as the fuzz target builds them.
+inline Points grasp_wrenches(const std::string& relative) {
+  const std::string bytes = read_file(relative);
+  const fuzz::GraspInput input = fuzz::decode_grasp(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  return input.usable && input.wrenches.outcome.is_ok() ? input.wrenches.wrenches : Points(6, 0);
+}
+
 inline std::string failures(const std::vector<oracle::Finding>& findings) {
   std::string text;
   for (const oracle::Finding& finding : findings) text += std::string(to_string(finding.failure)) + ": " + finding.message + "\n";
