@@ -98,6 +98,11 @@ void finding(const char* target, const std::string& what, const Points& points) 
   __builtin_trap();
 }
 
+bool quality_overflows(const Points& points) {
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  return (exact.status == Status::ok || exact.status == Status::not_full_dimensional) && std::isinf(exact.quality);
+}
+
 void check_against_oracle(const Points& points, const char* target, const Checks& checks) {
   const bool exact_check = checks.exact;
   const bool valid = validate_points(points).is_ok();
@@ -134,6 +139,7 @@ void check_against_oracle(const Points& points, const char* target, const Checks
     results.push_back(quality(points, algorithm, options));
     const Result& result = results.back();
     const std::string name(to_string(algorithm));
+    if (result.status == Status::numerical_failure && quality_overflows(points)) continue;
     if (result.status != Status::ok && result.status != Status::not_full_dimensional) {
       finding(target, name + " returned " + std::string(to_string(result.status)) + ": " + result.message, points);
     }

@@ -56,6 +56,10 @@ inline constexpr Eigen::Index kAlwaysExactPoints = 8;
 /// rule or with a bracket that excludes the exact quality (compare()).
 void check_against_oracle(const Points& points, const char* target, const Checks& checks = {});
 
+/// Whether |Q| exceeds the largest double, proved by the exact oracle: then no double holds the
+/// answer, and numerical_failure is the status DESIGN.md asks for.
+bool quality_overflows(const Points& points);
+
 /// Prints `what` and the points to stderr, then traps.
 [[noreturn]] void finding(const char* target, const std::string& what, const Points& points);
 

@@ -150,6 +150,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     watcher.watch_brackets = algorithm == Algorithm::pqh_heap;  // a certify() per expansion: one algorithm
     const Result result = quality(points, algorithm, {}, &watcher);
     const std::string name(to_string(algorithm));
+    if (result.status == Status::numerical_failure && fuzz::quality_overflows(points)) continue;
     if (result.status == Status::iteration_limit || result.status == Status::numerical_failure) {
       fuzz::finding("lemmas", name + " returned " + std::string(to_string(result.status)), points);
     }

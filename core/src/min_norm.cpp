@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -411,7 +412,9 @@ MinNormResult min_norm_point(const Points& points, const MinNormOptions& options
   }
   if (!std::isfinite(result.distance) || !std::isfinite(result.error_bound)) {
     result.status = Status::numerical_failure;
-    result.message = "the distance overflows a double (s = " + std::to_string(s) + ")";
+    char scale[32];
+    std::snprintf(scale, sizeof scale, "%.17g", s);
+    result.message = "the distance from the origin exceeds the largest double (s = " + std::string(scale) + ")";
   }
   return result;
 }

@@ -449,7 +449,7 @@ TEST(MinNormPoint, OverflowingDistanceIsANumericalFailure) {
   const Points p = Points::Constant(8, 2, 1.5e308);
   const MinNormResult r = min_norm_point(p);
   EXPECT_EQ(r.status, Status::numerical_failure);
-  EXPECT_NE(r.message.find("overflows"), std::string::npos);
+  EXPECT_NE(r.message.find("exceeds the largest double (s = 1.5e+308)"), std::string::npos) << r.message;
 }
 
 }  // namespace

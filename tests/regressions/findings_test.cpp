@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "corpus_file.h"
+#include "differential.h"
 #include "pqh/check_hull.h"
 #include "pqh/min_norm.h"
 #include "pqh/oracle.h"
@@ -247,6 +248,29 @@ TEST(Regression, SubnormalBracketsAreOneSpacingWide) {
       const oracle::Verdict verdict = oracle::verify(points, result);
       EXPECT_TRUE(verdict.ok) << name << "\n" << failures(verdict.findings);
     }
+  }
+}
+
+// 14 thin 4-D points near (-1.6e308, 1.5e308, -1.7e308, 4.7e307), the origin outside: the exact
+// distance exceeds the largest double, so no double can be the answer. Every algorithm says so
+// with numerical_failure and a message that gives s in 17 digits, and the fuzz targets accept that
+// status only where the exact oracle proves the overflow (fuzz::quality_overflows()).
+TEST(Regression, AHullFartherThanTheLargestDoubleIsAStatus) {
+  const Points points = decoded("corpus/quality_diff/regression-hull-farther-than-the-largest-double.bin");
+  ASSERT_TRUE(std::isinf(oracle::exact_quality(points).quality)) << "the premise: |Q| > DBL_MAX";
+  ASSERT_TRUE(fuzz::quality_overflows(points));
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    EXPECT_EQ(result.status, Status::numerical_failure) << to_string(algorithm);
+    EXPECT_NE(result.message.find("exceeds the largest double (s = 1.72622540153197"), std::string::npos)
+        << to_string(algorithm) << ": " << result.message;
+  }
+  Points nearer = points / 4.0;  // the same set a quarter as far: every answer is a double again
+  EXPECT_FALSE(fuzz::quality_overflows(nearer));
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(nearer, algorithm);
+    EXPECT_TRUE(result.status == Status::ok || result.status == Status::not_full_dimensional) << to_string(algorithm) << ": " << result.message;
+    EXPECT_LT(result.quality, -1e307) << to_string(algorithm);
   }
 }
 
