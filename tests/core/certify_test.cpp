@@ -148,6 +148,34 @@ TEST(Certify, RefusesAFacetFoldedThroughTheOrigin) {
   EXPECT_EQ(certify(octahedron, claim).lower, 0.0) << certify(octahedron, claim).refused;
 }
 
+TEST(Certify, AFoldIsProvedFromAnotherTestDirection) {
+  // A polygon around the origin that turns back once: the edge 1-2 runs from 60 to 40 degrees, so
+  // the origin lies on its other side. The first edge's test direction (its vertices' sum, at 55
+  // degrees: a short vertex at 0 and a long one at 60) lies in that edge's cone; the third edge's
+  // (40 to 90 degrees, at 65) lies outside it, and proves the winding number 1.
+  const double pi = std::acos(-1.0);
+  Points points(2, 6);
+  const double radius[] = {0.2, 2.0, 1.0, 1.0, 1.0, 1.0};
+  const double degrees[] = {0.0, 60.0, 40.0, 90.0, 180.0, 270.0};
+  for (int j = 0; j < 6; ++j) {
+    points(0, j) = radius[j] * std::cos(degrees[j] * pi / 180.0);
+    points(1, j) = radius[j] * std::sin(degrees[j] * pi / 180.0);
+  }
+  Result claim;
+  claim.surface = link(2, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 0}});
+  const Bracket bracket = certify(points, claim);
+  EXPECT_EQ(bracket.lower, 0.0) << bracket.refused;
+  EXPECT_EQ(bracket.lower_source, "surface");
+  // Pulled through the origin, the same polygon winds 0 times around it: no direction proves it.
+  Points outside = points;
+  outside(0, 4) = 3.0, outside(1, 4) = 0.5;  // the vertex at 180 degrees moved to the right
+  outside(0, 3) = 2.5, outside(1, 3) = 1.0;
+  outside(0, 5) = 2.5, outside(1, 5) = -0.5;
+  const Bracket refused = certify(outside, claim);
+  EXPECT_EQ(refused.lower, -INFINITY);
+  EXPECT_NE(refused.refused.find("folded"), std::string::npos) << refused.refused;
+}
+
 TEST(Certify, CountsAPointBeyondTheUpperBoundFacet) {
   const Points points = box(-1.0, 2.0, 5);  // faces at 1 (x, y, z = -1) and 2
   const Result result = quality(points, Algorithm::pqh_heap);

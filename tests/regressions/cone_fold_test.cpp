@@ -4,6 +4,7 @@
 #include <string>
 
 #include "corpus_file.h"
+#include "pqh/certify.h"
 
 namespace pqh {
 namespace {
@@ -63,6 +64,42 @@ TEST(HullRegression, CoplanarBeltBridgesToAHiddenVisibleFacet) {
       EXPECT_TRUE(result.coned_dents.empty()) << file << " " << to_string(algorithm);
     }
   }
+}
+
+// Sets whose apex lies on the planes of a belt of facets (h = 0, or within their thickness below),
+// which cut the facets it sees apart: a 60-wrench Minkowski grasp whose apex lay 0.00366 beyond a
+// facet two belt facets away from the visible ones (the fold checked 0.00192 beyond, quickhull), a
+// 6-D set of 18 points and a 4-D set of 16 that answered 0 against the exact 0.538 and 0.344
+// (every algorithm, and quickhull) with the facet 0.168 and 2.9e-5 beyond one belt facet away.
+// The search across the belt (Engine::beyond_the_belt) makes such a facet a second seed of the
+// visible set; every hull is valid, and every algorithm exact and certified.
+TEST(HullRegression, BeltTheApexLiesOnHidesAVisibleFacet) {
+  const Points grasp = grasp_wrenches("corpus/grasp_diff/regression-belt-the-apex-lies-on-hides-a-visible-facet.bin");
+  ASSERT_EQ(grasp.cols(), 60) << "the premise: the Minkowski set of 60 wrenches";
+  const oracle::ExactResult exact = oracle::exact_quality(grasp);
+  ASSERT_EQ(exact.status, Status::ok);
+  expect_hulls_pass("grasp", grasp);
+  expect_exact_and_certified(grasp, exact);
+  for (const char* file : {"corpus/lemmas/regression-belt-hides-a-visible-facet-answer-zero.bin",
+                           "corpus/quality_diff/regression-belt-hides-a-visible-facet-quickhull-zero.bin"}) {
+    const Points points = decoded(file);
+    ASSERT_GT(oracle::exact_quality(points).quality, 0.0) << file << ": the premise, the origin inside";
+    expect_valid_hulls(file);
+  }
+}
+
+// An 18-wrench grasp whose full hull (quickhull) is valid within its thickness but folded: a few
+// thin facets face the origin the other way. The first test direction of the winding argument lies
+// in one of their cones; another facet's proves the winding number, and quickhull's answer is
+// certified like pqh's (it answered 0 against the exact 0.00429, uncertified).
+TEST(HullRegression, FoldedFullHullIsProvedFromASecondTestDirection) {
+  const Points grasp = grasp_wrenches("corpus/grasp_diff/regression-folded-full-hull-needs-a-second-test-direction.bin");
+  ASSERT_EQ(grasp.cols(), 18);
+  const Result result = quality(grasp, Algorithm::quickhull);
+  const Bracket bracket = certify(grasp, result);
+  EXPECT_EQ(bracket.lower_source, "surface") << bracket.refused;
+  expect_hulls_pass("grasp", grasp);
+  expect_exact_and_certified(grasp, oracle::exact_quality(grasp));
 }
 
 }  // namespace

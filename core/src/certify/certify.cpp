@@ -25,6 +25,10 @@ constexpr std::array<unsigned char, 256> kParity = [] {
   return table;
 }();
 
+// A folded surface gets at most this many test directions (each costs d + 1 signs per facet of
+// the other sign), so a fold costs a bounded multiple of the surface's own signs.
+constexpr int kFoldCandidates = 16;
+
 // The points times 2^-e, with s = max |p'| in [1, 2); e = 0 when every point is 0. filter holds
 // each point's column for the orientation filter (filter_column()), null for a point at the origin.
 struct Scaled {
@@ -250,19 +254,11 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     positive += sigma[static_cast<std::size_t>(f)] > 0 ? 1 : 0;
   }
   if (positive == 0 || positive == facets) return nearest;
-  // A fold: z, the sum of the vertices of the first facet of the majority sign, must lie strictly
-  // inside that facet's cone and strictly outside the cone of every facet of the other sign.
+  // A fold: z, the sum of the vertices of a facet, must lie strictly inside that facet's cone and
+  // strictly outside the cone of every facet of the other sign. Facets of the majority sign are
+  // tried first, then the others, up to kFoldCandidates of them.
   const int majority = 2 * positive >= facets ? 1 : -1;
-  std::int32_t chosen = 0;
-  while (sigma[static_cast<std::size_t>(chosen)] != majority) ++chosen;
-  Direction z{};
-  for (int i = 0; i < d; ++i) {
-    for (int c = 0; c < d; ++c) z[static_cast<std::size_t>(c)] += scaled.point(surface.vertices[at(chosen, i)])[c];
-  }
-  // z scaled by a power of two (its cones' signs stay) to entries below 2, and its filter column.
-  Direction z_filter{};
-  const double* z_column = normalise(z.data(), d, z) && filter_column(z.data(), z.data(), d, z_filter.data()) ? z_filter.data() : nullptr;
-  const auto cone_signs = [&](std::int32_t f, bool& inside, bool& outside) {  // z's barycentric signs
+  const auto cone_signs = [&](std::int32_t f, const Direction& z, const double* z_column, bool& inside, bool& outside) {
     const int own = side(f, -1, nullptr, nullptr);
     inside = true, outside = false;
     for (int i = 0; i < d; ++i) {
@@ -271,16 +267,34 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
       outside = outside || sign < 0;
     }
   };
-  bool inside = false, outside = false;
-  cone_signs(chosen, inside, outside);
-  if (!inside) return refused = "surface: folded, and the test direction is not inside its facet's cone", -kInfinity;
-  for (std::int32_t f = 0; f < facets; ++f) {
-    if (sigma[static_cast<std::size_t>(f)] == majority) continue;
-    cone_signs(f, inside, outside);
-    if (!outside) {
-      return refused = "surface: folded, and facet " + std::to_string(f) + " faces the origin the other way across the test direction", -kInfinity;
+  const auto proves = [&](std::int32_t chosen) {
+    Direction z{};
+    for (int i = 0; i < d; ++i) {
+      for (int c = 0; c < d; ++c) z[static_cast<std::size_t>(c)] += scaled.point(surface.vertices[at(chosen, i)])[c];
+    }
+    // z scaled by a power of two (its cones' signs stay) to entries below 2, and its filter column.
+    Direction z_filter{};
+    const double* z_column = normalise(z.data(), d, z) && filter_column(z.data(), z.data(), d, z_filter.data()) ? z_filter.data() : nullptr;
+    bool inside = false, outside = false;
+    cone_signs(chosen, z, z_column, inside, outside);
+    if (!inside) return false;
+    for (std::int32_t f = 0; f < facets; ++f) {
+      if (sigma[static_cast<std::size_t>(f)] == sigma[static_cast<std::size_t>(chosen)]) continue;
+      cone_signs(f, z, z_column, inside, outside);
+      if (!outside) return false;
+    }
+    return true;
+  };
+  int tried = 0;
+  for (const int sign : {majority, -majority}) {
+    for (std::int32_t f = 0; f < facets && tried < kFoldCandidates; ++f) {
+      if (sigma[static_cast<std::size_t>(f)] != sign) continue;
+      ++tried;
+      if (proves(f)) return nearest;
     }
   }
+  return refused = "surface: folded, and none of " + std::to_string(tried) +
+                   " test directions lies inside one facet's cone and outside every cone of the other sign", -kInfinity;
   return nearest;
 }
 

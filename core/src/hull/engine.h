@@ -100,6 +100,9 @@ class Engine final : public PartialHull {
   void grow_visible(std::int32_t apex);
   /// A facet the apex lies above within its thickness, across which it sees a facet beyond thickness.
   bool bridges(std::int32_t slot, std::int32_t apex);
+  /// A facet the apex lies beyond thickness, reached only across facets it lies on (belt_).
+  bool beyond_the_belt(std::int32_t apex);
+  static constexpr int kBeltDepth = 2;  ///< beyond_the_belt() crosses at most this many belt facets
   bool build_horizon(std::int32_t apex);
   bool pair_by_hash();
   template <typename Absorb>
@@ -198,6 +201,7 @@ class Engine final : public PartialHull {
   std::uint32_t stamp_{0};
   std::uint32_t bridge_stamp_{0};
   std::vector<std::int32_t> bridge_path_;  ///< bridges(): the coplanar facets one search reached
+  std::vector<std::int32_t> belt_;  ///< this expansion's facets the apex lies on, within thickness and eps
   std::int64_t nonpositive_facets_{0};  ///< live facets with offset <= 0 (Lemma 1's loop, lines 4-8)
   std::int64_t outside_facets_{0};      ///< live facets with a non-empty outside set
   // QuickHull's selection: facets with outside points in creation order (slot, generation).

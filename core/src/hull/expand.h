@@ -20,6 +20,7 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
     ++stamp_;
     visible_.clear();
     visible_head_ = 0;
+    belt_.clear();
     eps_absorbed_ = false;
     FacetRecord<D>& start = arena_[facet];
     start.mark = stamp_;
@@ -71,18 +72,74 @@ bool Engine<D>::expand(std::int32_t facet, EngineOutput& output) {
 // shared ridge lies within that thickness of its hyperplane.
 template <int D>
 void Engine<D>::grow_visible(std::int32_t apex) {
-  while (visible_head_ < visible_.size()) {
-    const std::int32_t slot = visible_[visible_head_++];
+  do {
+    while (visible_head_ < visible_.size()) {
+      const std::int32_t slot = visible_[visible_head_++];
+      for (int i = 0; i < D; ++i) {
+        const std::int32_t next = arena_[slot].neighbours[static_cast<std::size_t>(i)];
+        FacetRecord<D>& neighbour = arena_[next];
+        if (neighbour.mark == stamp_) continue;
+        neighbour.mark = stamp_;
+        neighbour.apex_distance = distance(neighbour, apex);
+        neighbour.visible = neighbour.apex_distance > neighbour.thickness || bridges(next, apex);
+        if (neighbour.visible) {
+          visible_.push_back(next);
+        } else if (neighbour.apex_distance >= -neighbour.thickness && !(neighbour.apex_distance > eps_)) {
+          belt_.push_back(next);
+        }
+      }
+    }
+  } while (beyond_the_belt(apex));
+}
+
+// The facets an apex lies on (within their thickness, not above eps) can form a belt that cuts the
+// facets it sees into parts; a grasp's contacts give exact coplanarities, and the apex then lies
+// exactly on the belt's planes. Exactly, every facet the apex lies beyond is visible, so a facet
+// beyond its thickness reached across the belt joins the visible set as a second seed, and the
+// belt itself stays: coning from a point on a facet's hyperplane over the ridge it shares with a
+// visible facet gives a new facet in that hyperplane. The visible set may then have several
+// parts, each with its own closed horizon; removing them from the surface and coning each keeps a
+// closed surface. The search walks only facets the apex does not lie clearly below, marks what a
+// failed search reached (bridge_dead: later searches from them cannot succeed, as for bridges()),
+// and runs only when the expansion met such a facet.
+template <int D>
+bool Engine<D>::beyond_the_belt(std::int32_t apex) {
+  if (belt_.empty()) return false;
+  ++bridge_stamp_;
+  bridge_path_.clear();
+  for (const std::int32_t slot : belt_) {
+    FacetRecord<D>& facet = arena_[slot];
+    if (facet.visible || facet.bridge_mark == bridge_stamp_) continue;
+    facet.bridge_mark = bridge_stamp_;
+    bridge_path_.push_back(slot);
+  }
+  belt_.clear();
+  std::size_t layer_end = bridge_path_.size();
+  int depth = 0;
+  for (std::size_t head = 0; head < bridge_path_.size(); ++head) {
+    if (head == layer_end) {
+      if (++depth == kBeltDepth) break;
+      layer_end = bridge_path_.size();
+    }
+    const FacetRecord<D>& from = arena_[bridge_path_[head]];
     for (int i = 0; i < D; ++i) {
-      const std::int32_t next = arena_[slot].neighbours[static_cast<std::size_t>(i)];
-      FacetRecord<D>& neighbour = arena_[next];
-      if (neighbour.mark == stamp_) continue;
-      neighbour.mark = stamp_;
-      neighbour.apex_distance = distance(neighbour, apex);
-      neighbour.visible = neighbour.apex_distance > neighbour.thickness || bridges(next, apex);
-      if (neighbour.visible) visible_.push_back(next);
+      const std::int32_t next = from.neighbours[static_cast<std::size_t>(i)];
+      FacetRecord<D>& far = arena_[next];
+      if ((far.visible && far.mark == stamp_) || far.bridge_mark == bridge_stamp_) continue;
+      far.bridge_mark = bridge_stamp_;
+      const double height = far.mark == stamp_ ? far.apex_distance : distance(far, apex);
+      if (height > std::max(far.thickness, input_.tolerances.degenerate_height) && far.mark != stamp_) {
+        if (static_cast<std::int64_t>(visible_.size()) + 1 >= arena_.live_count()) return false;
+        far.mark = stamp_;
+        far.apex_distance = height;
+        far.visible = true;
+        visible_.push_back(next);
+        return true;
+      }
+      if (height >= -far.thickness) bridge_path_.push_back(next);
     }
   }
+  return false;
 }
 
 // The rule for a coplanar facet between visible ones: a facet the apex lies above, but within its
