@@ -551,6 +551,7 @@ class Checker {
     verdict_.upper_bound = upper;
     const std::string text = "the nearest facet's plane, moved out to support every point, puts Q <= " + number(upper);
     if (upper > verdict_.tolerance) {
+      if (direction_supports_zero()) return;
       fail(Failure::distance_mismatch, text + ", more than tolerance " + number(verdict_.tolerance) + " above the claimed 0");
     } else if (upper < -verdict_.tolerance) {
       fail(Failure::distance_mismatch, text + ", more than tolerance " + number(verdict_.tolerance) + " below the claimed 0");
@@ -583,6 +584,34 @@ class Checker {
     verdict_.lower_bound = -detail::sqrt_directed(length2, true);
     verdict_.upper_bound = depth;
     return true;
+  }
+
+  // The directions the result hands certify() (nearest_normal both ways, witness_normal): any
+  // direction u gives Q <= max_j u.p_j / |u| (a ball of radius Q in conv(P) reaches that far along
+  // u; outside, max_j u.p_j >= u.x* >= -|x*| = Q). Decided exactly; a zero claim whose facet
+  // bounds Q too loosely stands on the first that keeps Q within the tolerance, as certify()'s
+  // upper end does.
+  bool direction_supports_zero() {
+    std::vector<Eigen::VectorXd> directions;
+    if (claim_.nearest_normal.size() == d_) directions.push_back(claim_.nearest_normal), directions.push_back(-claim_.nearest_normal);
+    if (claim_.witness_normal.size() == d_) directions.push_back(claim_.witness_normal);
+    for (const Eigen::VectorXd& u : directions) {
+      if (!u.allFinite() || u.squaredNorm() == 0.0) continue;
+      mpq_class norm2 = 0;
+      for (Eigen::Index c = 0; c < d_; ++c) norm2 += detail::to_rational(u(c)) * detail::to_rational(u(c));
+      mpq_class highest;
+      for (Eigen::Index j = 0; j < points_.cols(); ++j) {
+        mpq_class value = 0;
+        for (Eigen::Index c = 0; c < d_; ++c) value += detail::to_rational(u(c)) * detail::to_rational(points_(c, j));
+        if (j == 0 || value > highest) highest = value;
+      }
+      const mpq_class reach2 = highest * highest / norm2;
+      if (sgn(highest) > 0 && beyond(reach2, tolerance_)) continue;
+      verdict_.certificate = "direction";
+      verdict_.upper_bound = sgn(highest) > 0 ? detail::sqrt_directed(reach2, true) : -detail::sqrt_directed(reach2, false);
+      return true;
+    }
+    return false;
   }
 
   // The core called exactly full-dimensional points flat (rounding hides a tiny extent): its

@@ -280,5 +280,37 @@ TEST(Verify, ZeroClaimFacetNeedNotSupportThePoints) {
   EXPECT_FALSE(has(v, Failure::facet_not_supporting)) << describe(v);
 }
 
+// A zero claim whose named facet lies far from the origin: the square [0, 2] x [-1, 1] shifted by
+// delta, the origin delta inside its left edge, claimed 0 with its right edge as the facet (Q <= 2
+// moved out). The direction handed as nearest_normal, (-1, 0), puts Q <= delta exactly: the claim
+// stands for delta within the tolerance t = 1e-9 s and fails beyond it; a direction that bounds Q
+// only by 1 does not save it.
+TEST(Verify, ZeroClaimStandsOnAHandedDirectionWithinTheTolerance) {
+  const auto square = [](double delta) {
+    Points points(2, 4);
+    points << -delta, -delta, 2.0 - delta, 2.0 - delta,
+              -1.0, 1.0, -1.0, 1.0;
+    return points;
+  };
+  const double t = 1e-9 * 2.0;  // s = 2 - delta, rounded: 2
+  const auto zero_claim = [](const Eigen::Vector2d& direction) {
+    Result r = claim(0.0, {2, 3});
+    r.dimension = 2;
+    r.points = 4;
+    r.nearest_normal = direction;
+    r.nearest_offset = 0.0;
+    r.error_bound = 1e-9;
+    return r;
+  };
+  const Verdict within = verify(square(0.99 * t), zero_claim(Eigen::Vector2d(-1.0, 0.0)));
+  EXPECT_TRUE(within.ok) << describe(within);
+  EXPECT_EQ(within.certificate, "direction");
+  EXPECT_LE(within.upper_bound, t);
+  const Verdict beyond = verify(square(1.01 * t), zero_claim(Eigen::Vector2d(-1.0, 0.0)));
+  EXPECT_TRUE(has(beyond, Failure::distance_mismatch)) << describe(beyond);
+  const Verdict loose = verify(square(0.0), zero_claim(Eigen::Vector2d(0.0, 1.0)));
+  EXPECT_TRUE(has(loose, Failure::distance_mismatch)) << describe(loose);
+}
+
 }  // namespace
 }  // namespace pqh::oracle

@@ -36,5 +36,23 @@ TEST(ZeroClaimRegression, ZeroClaimOnANeedleFacetIsCertified) {
   expect_exact_and_certified(points, exact, engine_only);
 }
 
+// 12 points in 4-D at s = 6.5e4, one set aside: every algorithm answers 0, certified by certify()'s
+// directions within [-1.1e-10, 8.0e-11], but the facet the result names, moved out to support the
+// points, lies 2.5e-4 from the origin. verify() decides the handed directions exactly too
+// (nearest_normal and witness_normal) and accepts the claim on one of them.
+TEST(ZeroClaimRegression, NamedFacetFarFromTheOriginIsBackedByADirection) {
+  const char* file = "corpus/lemmas/regression-zero-claim-named-facet-far-from-the-origin.bin";
+  const Points points = decoded(file);
+  ASSERT_EQ(points.rows(), 4);
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    ASSERT_EQ(result.quality, 0.0) << to_string(algorithm) << ": the premise, a zero claim";
+    ASSERT_TRUE(result.certified) << to_string(algorithm);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+  }
+  expect_exact_and_certified(points, oracle::exact_quality(points));
+}
+
 }  // namespace
 }  // namespace pqh
