@@ -113,10 +113,8 @@ EngineOutput Engine<D>::run() {
     // Algorithm 1, lines 4-8: QuickHull's selection while some facet has a non-positive offset.
     // The paper writes `o < 0`, but a zero offset puts the origin on that facet's hyperplane, not
     // inside, and Lemma 1 needs every offset > 0. In floating point "> 0" means beyond the facet's
-    // thickness (its rounding): a 2-D facet through two points 1e-317 from
-    // the origin whose offset was +1e-317 in doubles and <= 0 exactly
-    // (corpus/lemmas/regression-lemma1-offset-within-rounding.bin). The count is kept as facets
-    // come and go, which decides exactly what the loop over all facets would.
+    // thickness (its rounding), since an offset within it can be <= 0 exactly. The count is kept as
+    // facets come and go, which decides exactly what the loop over all facets would.
 #if PQH_MUTANT_lemma1_sign  // mutant: the Lemma 1 test inverted (switch while the origin is outside)
     if (!lemma_policy || nonpositive_facets_ == 0) {
 #else
@@ -179,10 +177,8 @@ EngineOutput Engine<D>::run() {
   output.skipped = skipped_;
   output.coned_dents = coned_dents_;
   // An outside ending on a facet whose negative offset is rounding, while every facet's floor
-  // certifies the origin inside: the inside bracket of the refitted facet. A 4-D cube nudged by
-  // 6e-9 s ended on a sliver [0 9 7 15] (two pairs of its vertices nearly parallel) whose offset,
-  // -1.2e-9 s, lay well within its error bound, and answered 0 against the exact 4.9e-9 s, force
-  // closure owed (corpus/lemmas/regression-sliver-outside-ending.bin).
+  // certifies the origin inside: the inside bracket of the refitted facet (a sliver whose negative
+  // offset lies well within its error bound would otherwise answer 0 where force closure is owed).
   // (The nearest facet's floor first: on a clearly outside ending it ends the test.)
   const double nearest_floor = output.ending == EngineOutput::Ending::outside && interior_certain_
                                    ? distance_floor(nearest)
@@ -288,10 +284,8 @@ bool Engine<D>::collect_beyond(std::int32_t slot) {
 
 // The rule for coplanar points when the run would end: a point within a facet's thickness but
 // above its plane is outside the hull by a hair, in no outside set, so an expansion elsewhere
-// does not test it and may build a facet it lies clearly beyond. A 3-D set, 4 facets: point 5,
-// 1.5e-10 above a facet of thickness 1e-4, ended 0.158 beyond a neighbour of it at a tolerance of
-// 4e-4 (corpus/quality_diff/regression-coplanar-point-beyond-neighbour.bin). So before the run
-// ends, each coplanar point walks from its facet to the neighbour it lies highest above while its
+// does not test it and may build a facet it lies clearly beyond (docs/design.md 5.11). So before
+// the run ends, each coplanar point walks from its facet to the neighbour it lies highest above while its
 // height rises (qhull's qh_findbest); beyond some facet's thickness on the way it joins that
 // facet's outside set and the run goes on. A point found so twice is set aside (skip_apex's rule), so this ends. Returns
 // whether a point moved.
@@ -539,9 +533,8 @@ double Engine<D>::reach(std::int32_t slot, double stop) {
 // How far the exact Q may fall below nearest's offset. The partial hull's facets enclose the ball
 // of radius min_F offset_F, but each offset carries its own rounding (nearest_error), so the
 // exact facets enclose the ball of radius min_F (offset_F - nearest_error(F)), which a thin facet
-// other than the nearest can undercut: a cluster with one point 1e9 away whose needle facets'
-// offsets are uncertain by far more than the nearest facet's (corpus/quality_diff/
-// regression-needle-facet-shortfall.bin: 0.0297 claimed, 0.0164 exact, a bound of 9e-5).
+// other than the nearest can undercut (needle facets whose offsets are uncertain by far more than
+// the nearest facet's).
 // lowest_offset() skips a facet whose offset less its error by Plane::height_floor cannot undercut
 // the lowest so far. The skip once took the smallest |R_kk| of the listed order as the height,
 // which did not bound the error (geometry.h, thinnest_height).
@@ -558,12 +551,10 @@ double Engine<D>::shortfall(std::int32_t nearest) const {
 // That one counts only where its hyperplane also separates the simplex from the segment from the
 // interior point c to the origin (n . x <= max(n . c, 0) on it; separated_low): then the segment
 // meets no facet, so the origin lies inside the closed surface of facets as c does. That needs c
-// inside it, which the initial simplex's inradius certifies (interior_certain_). In a set too
-// thin to orient, run with Options::orientation_factor = 0, c was not, and the separations alone
-// claimed 1.3e-9 s against the exact 7.3e-172 (corpus/lemmas/regression-zero-claim-open-bracket.bin).
-// Where a sliver's plane is rounding (two pairs of vertices nearly parallel, on the nudged cubes
-// of corpus/lemmas/regression-cube-degenerate-nearest-facet*.bin), its tilt bound (with the true
-// thinnest height) is far wider than that spread.
+// inside it, which the initial simplex's inradius certifies (interior_certain_); without that, the
+// separations alone can claim a distance the origin does not have. Where a sliver's plane is
+// rounding (two pairs of vertices nearly parallel), its tilt bound (with the true thinnest height)
+// is far wider than that spread.
 template <int D>
 double Engine<D>::separated_low(std::int32_t slot, const double* normal) const {
   if (!interior_certain_) return -std::numeric_limits<double>::infinity();

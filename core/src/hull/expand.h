@@ -142,23 +142,13 @@ bool Engine<D>::beyond_the_belt(std::int32_t apex) {
   return false;
 }
 
-// The rule for a coplanar facet between visible ones: a facet the apex lies above, but within its
-// thickness, is not visible by itself, yet a facet across one of its other ridges may be, by more
-// than that one's thickness, and the search above reaches it only through the coplanar facet.
-// Exactly, the facets an apex lies above are connected; the thickness can cut them apart, and the
-// cone then leaves the apex beyond facets the search never reached. A 6-D set (20 points,
-// s = 1.106) whose last apex 18 saw three needle facets stopped at three facets it lay 2.9e-12
-// above, at thicknesses of 4.2e-12 to 1.1e-11; behind one lay a refined facet it was 9.9e-12 above
-// (thickness 5e-14), and 36 facets of the final hull had it above them (exactly as in doubles),
-// one by 3.04e-12 at a thickness of 1e-12 and a check tolerance of 1.6e-12
-// (corpus/quality_diff/regression-coplanar-facet-bridges-visible.bin). So such a facet is made
-// visible (absorbed) when the apex lies above it by more than eps, where the sign is not rounding
-// and exact QuickHull sees it too, and a chain of such facets, none tested yet this expansion,
-// leads from it to a facet the apex lies beyond by more than that facet's thickness; the search
-// then goes on through it. The chain can be long: on a 6-D set of 24 points with many near
-// coplanarities, a belt of facets the apex lay 1e-13 above (eps 1e-14) hid one it lay 0.0129
-// beyond, and the cone left it there (corpus/quality_diff/regression-coplanar-belt-hides-a-visible-facet.bin).
-// A search that finds no such facet marks every facet it reached (bridge_dead): facets only get
+// Bridges (docs/design.md 5.7): a facet the apex lies above, but within its thickness, is not
+// visible by itself, yet a facet across its other ridges may be, and the search reaches that one
+// only through it. Exactly, the facets an apex lies above are connected; the thickness can cut
+// them apart. So such a facet is made visible when the apex lies above it by more than eps (the
+// sign is not rounding: exact QuickHull sees it too) and a chain of such facets, none tested yet
+// this expansion, leads from it to a facet the apex lies beyond by more than that facet's
+// thickness. A search that finds none marks every facet it reached (bridge_dead): facets only get
 // tested, never untested, as the expansion goes on, so no later search from them can succeed.
 template <int D>
 bool Engine<D>::bridges(std::int32_t slot, std::int32_t apex) {
@@ -188,30 +178,16 @@ bool Engine<D>::bridges(std::int32_t slot, std::int32_t apex) {
 // Collects the horizon ridges and the hyperplane of each new facet. Returns true when it absorbed
 // a facet, so the caller grows the visible set again.
 //
-// The rule for ill-conditioned facets: a new facet whose apex lies within degenerate_height of its
-// ridge's affine hull gets a normal tilted by rounding (~ eps * edge / height). When the apex is
-// also coplanar with the non-visible facet N beyond that ridge (within N's thickness), N is made
-// visible ("absorbed", like qhull's merge of a coplanar horizon facet) and the bad facet is never
-// built: coning over N's region from a point in N's hyperplane keeps N's vertices on the hull, so
-// the hull moves by at most N's thickness, which the error bound measures (Engine::reach). The case that forced
-// the rule is nearly adjacent points, `rbox 30 D6 C2,1e-13`: each random point comes with two
-// companions within 1e-13, and a facet through two companions has a 1e-13 edge whose normal would
-// be meaningless (qhull itself fails there with QH6271). An apex clearly below N is not absorbed:
-// coning over N's ridges from below its hyperplane leaves N's far vertices outside the new hull,
-// by far more than the apex's depth (bar grasp 182 with k = 32 edges: 8e-9 deep, 1.8e-5 out). The
-// thin facet is built then, with the thickness its conditioning gives it (set_plane). The same
-// happens when absorbing would leave no facet outside the visible region, hence no horizon: a
-// cluster 3e-9 s across with one far point makes every facet of the needle-shaped hull thin, and
-// the first apex absorbed all four facets of the initial simplex
-// (corpus/quality_diff/regression-needle-no-horizon.bin).
-// Since the planes of thin facets are refined (refined_plane.h), the rule applies only to a facet
-// whose refinement failed: a refined normal is certified to within `tilt` whatever the facet's
-// aspect, so the facet is built and the dent rule below judges its convexity. Absorbing it anyway
-// coned over N from a point up to N's thickness below it, and thin new facets lever that depth into
-// real dents: a 4-D cube nudged by 1e-9 with near-duplicate points absorbed a facet 5.6e-16 above
-// its apex, the new facets 1.5e-8 thin over its ridges were concave by 9.7e-8, at a refined
-// thickness of 5e-14, and the apex was set aside: the answer became 0 against an exact Q of 2^-30
-// s (corpus/lemmas/regression-refined-thin-facet-is-built.bin).
+// Ill-conditioned new facets (docs/design.md 5.3): a new facet whose apex lies within
+// degenerate_height of its ridge's affine hull, with an unrefined plane, gets a normal tilted by
+// rounding (~ eps * edge / height). When the apex is also coplanar with the facet N beyond that
+// ridge (within N's thickness), N is absorbed, like qhull's merge of a coplanar horizon facet, and
+// the bad facet is never built: coning over N's region from a point in N's hyperplane keeps N's
+// vertices on the hull, and Engine::reach measures the hull that results. An apex clearly below N
+// is not absorbed (coning over N's ridges from below its hyperplane would leave N's far vertices
+// outside); nor is N when absorbing it would leave no facet outside the visible region. A refined
+// plane (tilt > 0) has a certified normal whatever its aspect: that facet is built, and the dent
+// rule below judges its convexity.
 template <int D>
 bool Engine<D>::build_horizon(std::int32_t apex) {
   horizon_.clear();
@@ -300,72 +276,28 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   return absorbed;
 }
 
-// The rule for a dented cone: two new facets sharing a sub-ridge through the apex must be convex
-// there, as must a new facet and the facet beyond its ridge, to within the new facet's thickness.
-// A thin new facet (built when the apex lies clearly below the facet beyond, see build_horizon)
-// can tilt its neighbours' dent past that: a 4-contact, 4-edge grasp nudged by 5.8e-11 ended with
-// a ridge concave by 5.2e-12 at a thickness of 2e-12, and a 3-contact, 8-edge grasp nudged by
-// 9.3e-10 with one concave by 7.8e-2 (corpus/quality_diff/regression-nudged-4x4-grasp.bin and
-// regression-pinched-horizon.bin). A facet beyond the dent that the apex lies above (in doubles)
-// is absorbed, as qhull merges a coplanar horizon facet, and the horizon is built again; one the
-// apex lies on or below stays (coning over it from below would leave its far vertices outside).
-// When no such facet exists, dented_ makes expand() set the apex aside (skip_apex), as for a pinch:
-// the hull stays convex, and the error bound measures the point's loss. Returns whether it absorbed.
-// A horizon ridge of an absorbed facet is tested even when the apex lies below the facet beyond:
-// a 3-D cluster 3e-9 s across with a far point had the apex absorb two needle facets within 1e-16
-// of it, and the new cluster facet over one's ridge left the facet beyond's vertex 0.5 (3e-11 s)
-// beyond it, at a check tolerance of 0.017 (corpus/quality_diff/regression-dent-across-absorbed-facet.bin;
-// before the planes of thin facets were refined, the lost-vertex rule set such apexes aside).
-//
-// Absorbing a facet the apex lies above is what exact QuickHull does (it is visible), so it is
-// done for any dent beyond eps, not only beyond the new facet's thickness: an apex above a
-// horizon facet within that facet's thickness, near the ridge, makes a dent that the lever from
-// apex to far vertex amplifies past the thickness (check_hull() found ridges concave by 1.04 to
-// 3.6 times its tolerance in nine fuzzer findings, corpus/quality_diff/regression-dent*.bin).
-// Setting the apex aside stays reserved for a dent beyond the thickness: doing it at eps set four
-// points of a 4 x 32 bar grasp aside and its answer moved by 1e-4 (pqh bench --only fig6, #23).
-// And when an absorption at eps leads to a set-aside apex anyway (a pinch, a dent beyond the
-// thickness, a lost vertex), expand() finds the expansion again with absorption at the thickness
-// alone (strict_dents_ false), as before the eps rule: on a shifted 6-D cross-polytope the eps
-// rule set a point aside and the answer became 0 with a bound of twice the exact Q 0.0088
-// (corpus/lemmas/regression-dent-sets-a-point-aside.bin).
-//
-// A dent beyond the thickness that no facet the apex lies above can repair is tried once more with
-// the facets the apex lies within eps of, above or below: the sign of such a height is rounding,
-// and the dent is the evidence that the apex sees the facet. Shifted 6-D cross-polytopes (every
-// coordinate k/12 - 1/12, rounded) put the apex 1.1e-16 below, or exactly on, the facets beyond
-// ridges whose new facets were refined 1.2e-5 thin; the certified planes showed dents of 1e-12 at a
-// thickness of 5e-14, and two or three apexes were set aside: pqh answered 0.0762 against the
-// exact 0.0567, and every algorithm 0 against 0.0157 (corpus/lemmas/regression-coplanar-dent*.bin).
-// The error bound does not rely on the absorbed facet: Engine::reach measures the hull that results.
-// Only an apex beyond DESIGN.md's band (decision_band_factor * s) above its facet is worth it: one
-// 4.2e-12 above two facets of a nudged 4-D cube, coned over one it lay exactly on, cut 1.9e-4 into
-// the partial hull, so its inscribed-ball bound fell that far (and the answer's bound grew from 5e-11
-// to 1.7e-9); set aside, such an apex costs less than the band (corpus/lemmas/regression-coplanar-
-// dent-below-the-band.bin).
-//
-// A horizon ridge's dent test is skipped only when the apex lies below the beyond facet by more
-// than eps and the visible facet is truly visible: exact convexity holds there. Height exactly 0.0
-// is not below. A nudged 4-D cube put an apex 1.34e-10 above three facets and at 0.0 over a
-// fourth; the nearly degenerate new facet over that one's ridge left its far vertex 1.13e-3 beyond
-// it, and pqh's inscribed-ball bound fell by 1.88e-4 (corpus/lemmas/regression-apex-on-the-beyond-
-// facet*.bin). Tested, that dent finds no facet to absorb, and the apex, below the band, is set aside.
-//
-// Rounding can also fold a cone two ridges away, where no test next to a ridge sees it. In a sheet
-// of facets within 5e-12 of an apex 3.2e-12 above its facet, a new facet ended with a vertex two
-// ridges away 3.77e-11 beyond it, twice its thickness, while every ridge was convex within its
-// thickness (corpus/quality_diff/regression-fold-two-ridges-away*.bin). So a new facet whose ridge
-// the apex sees within thickness (the visible facet absorbed, or the apex within the beyond facet's
-// thickness) is also tested two ridges away, across flat sub-ridges only. Those vertices are the
-// ridge vertices of its mates' mates and the far vertex beyond each mate. A mate counts when its far
-// vertex lies within the facet's thickness of the facet's hyperplane: only there can the rounding
-// of neighbouring facets add up, while a sharper sub-ridge puts the far side well below. That
-// restriction is a judgement, not a proof. It keeps the cost on 4 x 32 bar grasps at 2.2% more
-// distance tests (quickhull, pqh grasp seeds 1 to 12; 3.3% with the skip rule above), and there
-// it finds no dent (the runs create as many hyperplanes). The test over every horizon vertex, for
-// every such facet, took 10.8 times the tests and about twice the time on fig6's grasp #27. A dent
-// found so is repaired like one next to a ridge: the facet beyond is absorbed when the apex lies
-// above it, or within eps of it from beyond the band; otherwise the apex is set aside.
+// Dents (docs/design.md 5.5 and 5.6): two new facets sharing a sub-ridge through the apex must be
+// convex there, as must a new facet and the facet beyond its ridge, to within the new facet's
+// thickness. A facet beyond a dent that the apex lies above is absorbed, as qhull merges a coplanar
+// horizon facet, and the horizon is built again; that is what exact QuickHull does (the facet is
+// visible), so it is done for any dent beyond eps (strict_dents_), not only beyond the thickness.
+// One the apex lies on or below stays, since coning over it from below would leave its far vertices
+// outside. When nothing can be absorbed, dented_ makes expand() set the apex aside (skip_apex), and
+// when an absorption at eps leads to a set-aside apex anyway, expand() finds the expansion again
+// with absorption at the thickness alone.
+// - A horizon ridge of an absorbed facet is tested even when the apex lies below the facet beyond.
+// - A ridge's test is skipped only when the apex lies below the beyond facet by more than eps and
+//   the visible facet is truly visible: exact convexity holds there (height exactly 0 is not below).
+// - A dent beyond the thickness that no facet the apex lies above can repair is tried once more
+//   with the facets the apex lies within eps of, above or below, for an apex beyond the decision
+//   band above its facet: the sign of such a height is rounding, and the dent is the evidence that
+//   the apex sees the facet.
+// - Rounding can also fold a cone two ridges away, where no test next to a ridge sees it: a new
+//   facet whose ridge the apex sees within thickness is also tested against its mates' mates and
+//   the far vertex beyond each mate, across flat sub-ridges only (a mate counts when its far vertex
+//   lies within the facet's thickness of the facet's hyperplane). That restriction is a judgement,
+//   not a proof; design.md 5.6 measures its cost. A dent found so is repaired like one next to a
+//   ridge.
 template <int D>
 template <typename Absorb>
 bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
@@ -492,15 +424,11 @@ bool Engine<D>::absorb_for_convexity(const Absorb& absorb) {
   return absorbed;
 }
 
-// The rule for an absorbed facet's vertices: a vertex of the visible region that no horizon ridge
-// keeps leaves the hull, which in exact arithmetic is right only for a region the apex sees. An
-// absorbed facet (the apex within its thickness, perhaps below it) breaks that: a cluster 1e-9 s
-// across with a far duplicated point had the first expansion absorb two needle facets 0.39 above
-// the apex, and their vertex 6 ended 0.167 beyond a new facet whose tolerance was 7e-4, in no
-// outside set (corpus/quality_diff/regression-absorbed-vertex-sticks-out.bin). Placing such a vertex again
-// cycled; so when one would lie beyond a new facet by more than its thickness, the apex is set
-// aside instead (skip_apex), as for a dent, and the hull keeps every vertex. Only expansions with
-// an absorbed facet are tested, so the usual expansion pays nothing.
+// Lost vertices (docs/design.md 5.8): a vertex of the visible region that no horizon ridge keeps
+// leaves the hull, which in exact arithmetic is right only for a region the apex sees. An absorbed
+// facet (the apex within its thickness, perhaps below it) breaks that; placing such a vertex again
+// can cycle, so when one would lie beyond a new facet by more than its thickness the apex is set
+// aside instead. Only expansions with an absorbed facet are tested.
 template <int D>
 bool Engine<D>::loses_a_vertex() {
   const bool absorbed = std::any_of(visible_.begin(), visible_.end(), [this](std::int32_t slot) {
@@ -526,16 +454,11 @@ bool Engine<D>::loses_a_vertex() {
   return false;
 }
 
-// The rule for a pinch that absorption cannot repair: the apex is set aside, as qhull sets aside
-// a point it cannot add without a merge, and the expansion loop goes on without it. The case that
-// forced it is a 3-contact, 8-edge grasp with one coordinate nudged by 9.3e-10 (the degeneracy
-// mutator; corpus/quality_diff/regression-pinched-horizon.bin, before the dented-cone rule, which
-// now sets another point aside earlier): point 0 saw a visible region whose cone would share a
-// sub-ridge among four new facets. The point is out of every outside set
-// from then on, so each skip ends one point's part in the run and the loop still terminates. The
-// hull built is that of the other points. Inside, the bound's reach() already counts every input
-// point; outside, run() records nearest's offset plus its reach (EngineOutput::outside_reach),
-// which the caller adds when the min-norm point cannot separate the origin.
+// Set-aside apexes (docs/design.md 5.9): for a pinch or a dent that absorption cannot repair, or
+// a lost vertex, the apex is set aside, as qhull sets aside a point it cannot add without a merge.
+// It leaves every outside set, so each skip ends one point's part in the run and the loop still
+// terminates; the hull built is that of the other points, and the certificate counts every input
+// point all the same.
 template <int D>
 void Engine<D>::skip_apex(std::int32_t facet, std::int32_t apex) {
   for (std::int32_t slot : visible_) arena_[slot].visible = false;
@@ -640,19 +563,14 @@ bool Engine<D>::build_cone(std::int32_t apex, EngineOutput& output) {
 // Only the points of the visible facets' outside sets can lie beyond a new facet (a point beyond
 // the new hull and beyond a visible facet is beyond one of the new facets: the segment from just
 // inside that facet to the point leaves the new hull through the cone). Each goes to the first new
-// facet it is beyond; the others are now inside and dropped for good.
-//
-// In floating point two rules keep that argument honest (qhull's qh_partitionvisible with its
-// coplanar points and qh_findbesthorizon):
+// facet it is beyond; the others are now inside and dropped for good. In floating point two rules
+// keep that argument honest (docs/design.md 5.10; qhull's qh_partitionvisible with its coplanar
+// points and qh_findbesthorizon):
 // - a point within a facet's thickness is kept in its coplanar set, and the visible facets'
-//   coplanar points are placed again with their outside points: a facet that replaces a thick one
-//   may tilt, and a point dropped as coplanar then lay beyond the hull by far more than any
-//   facet's thickness (a 6-D set, a point 1.07e-9 beyond a facet at a check tolerance of 1.02e-9:
-//   corpus/quality_diff/regression-coplanar-point-beyond-later-facet.bin);
+//   coplanar points are placed again with their outside points, since a facet that replaces a
+//   thick one may tilt;
 // - a point beyond no new facet is tested against the facets across the horizon where the exact
-//   argument fails (below): it may lie beyond one by more than its thickness (a 6-D set at
-//   s = 1.2e103, a point 1e-7 s beyond one: corpus/quality_diff/regression-point-beyond-horizon-facet.bin).
-//
+//   argument fails (below).
 // A point of a visible facet's set most likely lies beyond a new facet built on one of that facet's
 // own horizon ridges (a contiguous run of the cone), so those are tried first.
 template <int D>

@@ -2,8 +2,7 @@
 // The hyperplane through d points, refined when the simplex is thin. plane_through()'s QR normal is
 // orthogonal to the rounded edges, so it tilts from the exact plane's normal by about
 // u * edge / height: 1e-8 for a simplex 1e8 times thinner than long, which puts a point 1e-8 s
-// beyond the exact plane within the facet's thickness, so the hull never takes it
-// (corpus/lemmas/regression-thin-facet-hides-a-point*.bin: exact Q 9e-9 s, answered 0). Here the
+// beyond the exact plane within the facet's thickness, so the hull never takes it. Here the
 // normal is corrected by iterative refinement with residuals in double-double (Dot2, Ogita, Rump
 // and Oishi 2005): the edges v_i - v_0 are held exactly as sums of two doubles, the residuals
 // r_i = n . e_i are accurate to about u^2, and the min-norm correction solves E^T delta = -r with
@@ -124,11 +123,8 @@ bool refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   }
   // sigma_min(E) >= 1 / |R^-1|_F - |E - Q R|_2. R^-1 by back substitution; its forward error is
   // relative (d - 1) u cond(R) at most (Higham, Accuracy and Stability, 8.3), so with cond(R) d u
-  // below 1e-2 (else no refinement) a factor 1 + 2 cond d u covers it. The gate had been 1e-3 with
-  // a factor 1.01: a 3-D needle facet from a point 1e9 away, over two cluster points nearly in line
-  // with it (cond 3.6e12 from the far vertex), kept its QR plane, a thickness of 0.13 s and an
-  // offset error of 0.04 s, and quickhull's bound grew to 0.075 s, leaving Q = 0.027 s at 0
-  // (corpus/quality_diff/regression-needle-facet-refined.bin).
+  // below 1e-2 (else no refinement) a factor 1 + 2 cond d u covers it. A tighter gate leaves needle
+  // facets with their QR planes, whose thickness can swallow the answer.
   double inverse[kColumns][kColumns] = {};
   double inverse_norm2 = 0.0;
   for (int j = 0; j < kColumns; ++j) {

@@ -4,12 +4,9 @@
 // engine.cpp only.
 //
 // A facet built over nearly coplanar points (a degenerate new facet whose beyond-facet was not
-// absorbed, see build_horizon) has a badly tilted hyperplane: on a 4-D cube with a duplicate and
-// two nudged vertices, one over four points of the face y = -0.5 had a thickness of 0.077 and an
-// offset of 0.4999999869 against the exact Q of 0.5, a point lying 1.3e-8 beyond it
-// (corpus/lemmas/regression-cube-degenerate-nearest-facet.bin). Its answer was within its honest
-// bound but 26 times beyond the 1e-9 s contract. qhull merges such facets into their coplanar
-// neighbours; here the nearest one alone is refitted, after the run, as a merged facet:
+// absorbed, see build_horizon) has a badly tilted hyperplane, whose answer can lie within its
+// honest bound but far beyond the 1e-9 s contract (docs/design.md 5.12). qhull merges such facets
+// into their coplanar neighbours; here the nearest one alone is refitted, after the run, as a merged facet:
 // - the cloud: every point within the facet's width (thickness, reach, offset rounding) of it;
 // - the candidate normals n': the cloud's least-spread direction (least_spread_plane: the last
 //   right singular vector of its centred matrix) and the hyperplane through every d of its points
@@ -20,10 +17,8 @@
 // was rounding) is refitted the same way, as an inside one.
 // The best n' is kept when it supports the points more tightly than the facet's own plane can.
 // An inside facet that supports the points is refitted too when its bracket leaves the sign open
-// and it lies beyond the band (`open`): the answer is then 0, and its plane cannot certify that.
-// Eleven points of a unit cube with a cluster at s = 2.7e154 ended on a needle facet 1.34e-9 s
-// from the origin, with a bound of 2.8 s, against the exact Q of 7.3e-172; the cloud then takes
-// every point within the facet's offset too (corpus/lemmas/regression-zero-claim-open-bracket.bin).
+// and it lies beyond the band (`open`): the answer is then 0, and its plane cannot certify that;
+// the cloud then takes every point within the facet's offset too.
 
 #include <algorithm>
 #include <cmath>
