@@ -80,6 +80,15 @@ TEST(HullRegression, BeltTheApexLiesOnHidesAVisibleFacet) {
   ASSERT_EQ(exact.status, Status::ok);
   expect_hulls_pass("grasp", grasp);
   expect_exact_and_certified(grasp, exact);
+  // Wider belts: grasps of 88 and more wrenches whose apex lies 1.2e-4 to 1.9e-3 beyond a facet three or
+  // four belt facets away (kBeltDepth = 4 crosses them).
+  for (const char* file : {"corpus/grasp_diff/regression-belt-three-facets-wide-1.bin",
+                           "corpus/grasp_diff/regression-belt-three-facets-wide-2.bin",
+                           "corpus/grasp_diff/regression-belt-four-facets-wide.bin"}) {
+    const Points wider = grasp_wrenches(file);
+    ASSERT_GT(wider.cols(), 60) << file;
+    expect_hulls_pass(file, wider);
+  }
   for (const char* file : {"corpus/lemmas/regression-belt-hides-a-visible-facet-answer-zero.bin",
                            "corpus/quality_diff/regression-belt-hides-a-visible-facet-quickhull-zero.bin"}) {
     const Points points = decoded(file);

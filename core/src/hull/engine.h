@@ -102,7 +102,7 @@ class Engine final : public PartialHull {
   bool bridges(std::int32_t slot, std::int32_t apex);
   /// A facet the apex lies beyond thickness, reached only across facets it lies on (belt_).
   bool beyond_the_belt(std::int32_t apex);
-  static constexpr int kBeltDepth = 2;  ///< beyond_the_belt() crosses at most this many belt facets
+  static constexpr int kBeltDepth = 4;  ///< beyond_the_belt() crosses at most this many belt facets
   bool build_horizon(std::int32_t apex);
   bool pair_by_hash();
   template <typename Absorb>

@@ -99,9 +99,10 @@ void Engine<D>::grow_visible(std::int32_t apex) {
 // belt itself stays: coning from a point on a facet's hyperplane over the ridge it shares with a
 // visible facet gives a new facet in that hyperplane. The visible set may then have several
 // parts, each with its own closed horizon; removing them from the surface and coning each keeps a
-// closed surface. The search walks only facets the apex does not lie clearly below, marks what a
-// failed search reached (bridge_dead: later searches from them cannot succeed, as for bridges()),
-// and runs only when the expansion met such a facet.
+// closed surface (docs/design.md 5.7). The search runs only when the expansion met such a facet,
+// walks only facets the apex does not lie clearly below, crosses at most kBeltDepth of them, and
+// takes a facet only beyond its thickness and degenerate_height: nearer, coning it from the
+// belt's own hyperplane folds the hull instead.
 template <int D>
 bool Engine<D>::beyond_the_belt(std::int32_t apex) {
   if (belt_.empty()) return false;
