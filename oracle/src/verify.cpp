@@ -597,15 +597,17 @@ class Checker {
     if (claim_.witness_normal.size() == d_) directions.push_back(claim_.witness_normal);
     for (const Eigen::VectorXd& u : directions) {
       if (!u.allFinite() || u.squaredNorm() == 0.0) continue;
+      std::vector<mpq_class> exact_u;
       mpq_class norm2 = 0;
-      for (Eigen::Index c = 0; c < d_; ++c) norm2 += detail::to_rational(u(c)) * detail::to_rational(u(c));
-      mpq_class highest;
-      for (Eigen::Index j = 0; j < points_.cols(); ++j) {
+      for (Eigen::Index c = 0; c < d_; ++c) exact_u.push_back(detail::to_rational(u(c))), norm2 += exact_u.back() * exact_u.back();
+      mpq_class highest;  // in the integer units of integers_
+      for (std::int64_t j = 0; j < integers_.n; ++j) {
+        const mpz_class* p = integers_.column(j);
         mpq_class value = 0;
-        for (Eigen::Index c = 0; c < d_; ++c) value += detail::to_rational(u(c)) * detail::to_rational(points_(c, j));
+        for (int c = 0; c < d_; ++c) value += exact_u[static_cast<std::size_t>(c)] * p[c];
         if (j == 0 || value > highest) highest = value;
       }
-      const mpq_class reach2 = highest * highest / norm2;
+      const mpq_class reach2 = detail::scale_squared(highest * highest / norm2, integers_.exponent);
       if (sgn(highest) > 0 && beyond(reach2, tolerance_)) continue;
       verdict_.certificate = "direction";
       verdict_.upper_bound = sgn(highest) > 0 ? detail::sqrt_directed(reach2, true) : -detail::sqrt_directed(reach2, false);
