@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "certify/rounding.h"
+#include "dimension.h"
 #include "flat.h"
 #include "hull/engine.h"
 #include "pqh/certify.h"
@@ -19,15 +20,7 @@ namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
 
 hull::EngineOutput run_engine(int d, const hull::EngineInput& input) {
-  switch (d) {
-    case 2: return hull::Engine<2>(input).run();
-    case 3: return hull::Engine<3>(input).run();
-    case 4: return hull::Engine<4>(input).run();
-    case 5: return hull::Engine<5>(input).run();
-    case 6: return hull::Engine<6>(input).run();
-    case 7: return hull::Engine<7>(input).run();
-    default: return hull::Engine<8>(input).run();
-  }
+  return with_dimension(d, [&]<int D>() { return hull::Engine<D>(input).run(); });
 }
 
 void take_witness(const MinNormResult& nearest, Result& result) {

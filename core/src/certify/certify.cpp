@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "../dimension.h"
 #include "orientation.h"
 #include "pqh/quality.h"
 #include "rounding.h"
@@ -43,7 +44,8 @@ struct Scaled {
 // v scaled by a power of two so that its largest entry lies in [1, 2) (or left as it is when that
 // entry lies in [1/2, 2)). Every bound below holds for whichever vector it is given, so this
 // rounding needs no accounting. false: zero or not finite.
-bool normalise(const double* v, int d, Direction& out) {
+template <int d>
+bool normalise(const double* v, Direction& out) {
   double largest = 0.0;
   for (int c = 0; c < d; ++c) {
     if (!std::isfinite(v[c])) return false;
@@ -55,7 +57,8 @@ bool normalise(const double* v, int d, Direction& out) {
   return true;
 }
 
-double dot(const double* a, const double* b, int d) {
+template <int d>
+double dot(const double* a, const double* b) {
   double sum = 0.0;
   for (int c = 0; c < d; ++c) sum += a[c] * b[c];
   return sum;
@@ -64,7 +67,8 @@ double dot(const double* a, const double* b, int d) {
 // Claim: |fl(u . p) - u . p| <= dot_error(u) for every scaled point p (|p_c| <= s). Higham (3.2):
 // the error is at most gamma_d sum_c |u_c p_c| <= gamma_d s |u|_1; gamma_2d leaves room for the
 // rounding of |u|_1 and of this product, and kTiny for underflow and for the scaling of the points.
-double dot_error(const Direction& u, int d, double s) {
+template <int d>
+double dot_error(const Direction& u, double s) {
   double l1 = 0.0;
   for (int c = 0; c < d; ++c) l1 += std::abs(u[static_cast<std::size_t>(c)]);
 #if PQH_MUTANT_certify_dot_rounding  // mutant: the dot products' rounding left out of the bounds
@@ -76,7 +80,8 @@ double dot_error(const Direction& u, int d, double s) {
 // Claim: the result bounds |v| from above (toward_zero false) or below. Each entry is scaled by
 // 2^-k (k = ilogb of the largest, each scaled entry rounded outward), the sum of squares errs by
 // at most gamma_d of itself, and gamma_2d covers that and the factor's own rounding.
-double norm(const double* v, int d, bool toward_zero) {
+template <int d>
+double norm(const double* v, bool toward_zero) {
   double largest = 0.0;
   for (int c = 0; c < d; ++c) largest = std::max(largest, std::abs(v[c]));
   if (largest == 0.0) return 0.0;
@@ -94,18 +99,20 @@ double norm(const double* v, int d, bool toward_zero) {
 
 // Claim: Q <= max_j u . p_j / |u| (the half-space u . x <= max_j u . p_j holds conv(P), and the
 // ball of radius Q about the origin lies in conv(P); outside, -Q = |x*| >= -u . x* / |u|).
-double upper_support(const Scaled& scaled, const Direction& u, int d) {
+template <int d>
+double upper_support(const Scaled& scaled, const Direction& u) {
   double highest = -kInfinity;
-  for (Eigen::Index j = 0; j < scaled.points.cols(); ++j) highest = std::max(highest, dot(u.data(), scaled.point(j), d));
-  const double h = up(highest + dot_error(u, d, scaled.s));
-  return h >= 0.0 ? up(h / norm(u.data(), d, true)) : up(h / norm(u.data(), d, false));
+  for (Eigen::Index j = 0; j < scaled.points.cols(); ++j) highest = std::max(highest, dot<d>(u.data(), scaled.point(j)));
+  const double h = up(highest + dot_error<d>(u, scaled.s));
+  return h >= 0.0 ? up(h / norm<d>(u.data(), true)) : up(h / norm<d>(u.data(), false));
 }
 
 // Claim: with w_i >= 0 not all 0, x = sum w_i p_i / sum w_i lies in conv(P), so Q >= -|x|. Each
 // coordinate of fl(sum w_i p_i) errs by at most gamma_k s W (W = sum w_i, itself within gamma_k of
 // fl(W)); gamma_2k covers both, kTiny underflow and the scaling. Returns -inf with `refused` set
 // for a malformed witness; `y` gets fl(sum w_i p_i), a direction for upper_support().
-double witness_lower(const Scaled& scaled, const Result& result, int d, Direction& y, bool& have_y,
+template <int d>
+double witness_lower(const Scaled& scaled, const Result& result, Direction& y, bool& have_y,
                      std::string& refused) {
   const auto& indices = result.witness_indices;
   const auto& weights = result.witness_weights;
@@ -138,7 +145,7 @@ double witness_lower(const Scaled& scaled, const Result& result, int d, Directio
 #else
   const double coordinate_error = up(up(g * total) * scaled.s) + kTiny;
 #endif
-  const double length = up(norm(sum.data(), d, false) + up(coordinate_error * std::sqrt(static_cast<double>(d)) * (1.0 + g)));
+  const double length = up(norm<d>(sum.data(), false) + up(coordinate_error * std::sqrt(static_cast<double>(d)) * (1.0 + g)));
   y = sum;
   have_y = true;
   return -up(length / down(total * (1.0 - g)));
@@ -152,7 +159,8 @@ double witness_lower(const Scaled& scaled, const Result& result, int d, Directio
 // outside every negative one's. Then every ray from the origin meets conv(P), so the origin lies
 // in it (Q >= 0), and so does the ball that no facet comes nearer than: the winding number is
 // constant on it. Q >= max(0, min_f min_i n_f . v_i / |n_f|).
-double surface_lower(const Points& points, const Scaled& scaled, const Surface& surface, int d,
+template <int d>
+double surface_lower(const Points& points, const Scaled& scaled, const Surface& surface,
                      std::string& refused, std::int64_t& exact_signs) {
   const std::size_t size = surface.vertices.size();
   if (size == 0) return -kInfinity;
@@ -160,7 +168,7 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     return refused = "surface: the vertex, neighbour and normal lists do not hold d entries per facet", -kInfinity;
   }
   const auto facets = static_cast<std::int32_t>(size / static_cast<std::size_t>(d));
-  const auto at = [d](std::int32_t f, int i) { return static_cast<std::size_t>(f) * static_cast<std::size_t>(d) + static_cast<std::size_t>(i); };
+  const auto at = [](std::int32_t f, int i) { return static_cast<std::size_t>(f) * static_cast<std::size_t>(d) + static_cast<std::size_t>(i); };
   const auto vertex = [&](std::int32_t f, int i) { return points.data() + static_cast<Eigen::Index>(d) * surface.vertices[at(f, i)]; };
   // The sign of det[v_0 .. v_{d-1}] with column `slot` replaced by z (none: the facet's own);
   // z_filter is z's filter column.
@@ -175,7 +183,6 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     exact_signs += exact ? 1 : 0;
     return sign;
   };
-  std::vector<int> sigma(static_cast<std::size_t>(facets));
   double nearest = kInfinity;
   for (std::int32_t f = 0; f < facets; ++f) {
     for (int i = 0; i < d; ++i) {
@@ -185,17 +192,13 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
         return refused = "surface: facet " + std::to_string(f) + " names a vertex or neighbour that does not exist", -kInfinity;
       }
     }
-    sigma[static_cast<std::size_t>(f)] = side(f, -1, nullptr, nullptr);
-    if (sigma[static_cast<std::size_t>(f)] == 0) {
-      return refused = "surface: facet " + std::to_string(f) + " and the origin lie in one hyperplane", -kInfinity;
-    }
     Direction n{};
     double distance = 0.0;  // a facet whose normal gives no distance still counts for the winding
-    if (normalise(&surface.normals[at(f, 0)], d, n)) {
+    if (normalise<d>(&surface.normals[at(f, 0)], n)) {
       double lowest = kInfinity;
-      for (int i = 0; i < d; ++i) lowest = std::min(lowest, dot(n.data(), scaled.point(surface.vertices[at(f, i)]), d));
-      const double low = down(lowest - dot_error(n, d, scaled.s));
-      if (low > 0.0) distance = down(low / norm(n.data(), d, false));
+      for (int i = 0; i < d; ++i) lowest = std::min(lowest, dot<d>(n.data(), scaled.point(surface.vertices[at(f, i)])));
+      const double low = down(lowest - dot_error<d>(n, scaled.s));
+      if (low > 0.0) distance = down(low / norm<d>(n.data(), false));
     }
     nearest = std::min(nearest, distance);
   }
@@ -204,6 +207,32 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
   // times f's orientation and (-1)^j times g's, in orders a permutation pi apart; the two must
   // cancel, so g's orientation is f's times (-1)^(i + j + inversions of pi + 1). same[f, i] keeps
   // whether that sign is +.
+  // A ridge whose two facets have no sign yet gives both: with R the ridge in f's order,
+  // det_f = (-1)^(d-1-i) det[R, v_i] and det_g = (-1)^(d-1-j + inversions of pi) det[R, w_j], and
+  // the filter eliminates R once for the two (orientation_signs()).
+  constexpr int kNoSign = 2;
+  std::vector<int> sigma(static_cast<std::size_t>(facets), kNoSign);
+  const auto ridge_signs = [&](std::int32_t f, int i, std::int32_t g, int j, unsigned inversions) {
+    std::array<const double*, 9> columns{}, filter{};
+    int c = 0;
+    for (int a = 0; a < d; ++a) {
+      if (a == i) continue;
+      columns[static_cast<std::size_t>(c)] = vertex(f, a);
+      filter[static_cast<std::size_t>(c++)] = scaled.filter[static_cast<std::size_t>(surface.vertices[at(f, a)])];
+    }
+    columns[static_cast<std::size_t>(d - 1)] = vertex(f, i);
+    filter[static_cast<std::size_t>(d - 1)] = scaled.filter[static_cast<std::size_t>(surface.vertices[at(f, i)])];
+    columns[static_cast<std::size_t>(d)] = vertex(g, j);
+    filter[static_cast<std::size_t>(d)] = scaled.filter[static_cast<std::size_t>(surface.vertices[at(g, j)])];
+    int signs[2] = {0, 0}, exact = 0;
+    certify_detail::orientation_signs(filter.data(), columns.data(), d, signs, exact);
+    exact_signs += exact;
+    sigma[static_cast<std::size_t>(f)] = (d - 1 - i) % 2 == 0 ? signs[0] : -signs[0];
+#if PQH_MUTANT_certify_pair_parity  // mutant: g's sign taken without moving w_j to the end
+    inversions ^= static_cast<unsigned>(d - 1 - j);
+#endif
+    sigma[static_cast<std::size_t>(g)] = (static_cast<unsigned>(d - 1 - j) ^ inversions) % 2 == 0 ? signs[1] : -signs[1];
+  };
   std::vector<std::int8_t> same(size, -1);
   // where[v]: the position of input point v among f's vertices (the last, were one listed twice), or -1.
   std::vector<std::int8_t> where(static_cast<std::size_t>(points.cols()), -1);
@@ -231,8 +260,14 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
       }
       const int parity = static_cast<int>((static_cast<unsigned>(i + j) ^ inversions) & 1U);
       same[at(f, i)] = same[at(g, j)] = static_cast<std::int8_t>(parity);
+      if (sigma[static_cast<std::size_t>(f)] == kNoSign && sigma[static_cast<std::size_t>(g)] == kNoSign) ridge_signs(f, i, g, j, inversions);
     }
     for (int a = 0; a < d; ++a) where[static_cast<std::size_t>(surface.vertices[at(f, a)])] = -1;
+  }
+  for (std::int32_t f = 0; f < facets; ++f) {
+    int& sign = sigma[static_cast<std::size_t>(f)];
+    if (sign == kNoSign) sign = side(f, -1, nullptr, nullptr);
+    if (sign == 0) return refused = "surface: facet " + std::to_string(f) + " and the origin lie in one hyperplane", -kInfinity;
   }
   // Orient the facets coherently, from facet 0 across the matched ridges.
   std::vector<int> orientation(static_cast<std::size_t>(facets), 0);
@@ -274,7 +309,7 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
     }
     // z scaled by a power of two (its cones' signs stay) to entries below 2, and its filter column.
     Direction z_filter{};
-    const double* z_column = normalise(z.data(), d, z) && filter_column(z.data(), z.data(), d, z_filter.data()) ? z_filter.data() : nullptr;
+    const double* z_column = normalise<d>(z.data(), z) && filter_column(z.data(), z.data(), d, z_filter.data()) ? z_filter.data() : nullptr;
     bool inside = false, outside = false;
     cone_signs(chosen, z, z_column, inside, outside);
     if (!inside) return false;
@@ -298,6 +333,37 @@ double surface_lower(const Points& points, const Scaled& scaled, const Surface& 
   return nearest;
 }
 
+// The lower and upper ends in the scaled points' units; d is a template parameter so that the
+// loops over coordinates unroll.
+template <int d>
+void prove(const Points& points, const Scaled& scaled, const Result& result, Bracket& bracket, double& lower, double& upper) {
+  Direction y{};
+  bool have_y = false;
+  lower = witness_lower<d>(scaled, result, y, have_y, bracket.refused);
+  if (lower > -kInfinity) bracket.lower_source = "witness";
+  std::string surface_refused;
+  const double enclosed = surface_lower<d>(points, scaled, result.surface, surface_refused, bracket.exact_signs);
+  if (enclosed > lower) lower = enclosed, bracket.lower_source = "surface";
+  if (bracket.refused.empty()) bracket.refused = surface_refused;
+
+  upper = kInfinity;
+  Direction u{};
+  const auto try_direction = [&](const Direction& direction) {
+    const double value = upper_support<d>(scaled, direction);
+    if (value < upper) upper = value, bracket.upper_source = "direction";
+  };
+  if (result.nearest_normal.size() == d && normalise<d>(result.nearest_normal.data(), u)) {
+    try_direction(u);
+    for (int c = 0; c < d; ++c) u[static_cast<std::size_t>(c)] = -u[static_cast<std::size_t>(c)];
+    try_direction(u);
+  }
+  if (result.witness_normal.size() == d && normalise<d>(result.witness_normal.data(), u)) try_direction(u);
+  if (have_y) {
+    for (int c = 0; c < d; ++c) y[static_cast<std::size_t>(c)] = -y[static_cast<std::size_t>(c)];
+    if (normalise<d>(y.data(), u)) try_direction(u);
+  }
+}
+
 }  // namespace
 
 Bracket certify(const Points& points, const Result& result) {
@@ -319,31 +385,8 @@ Bracket certify(const Points& points, const Result& result) {
     scaled.filter[static_cast<std::size_t>(j)] = filter_column(scaled.point(j), points.data() + d * j, d, out) ? out : nullptr;
   }
 
-  Direction y{};
-  bool have_y = false;
-  double lower = witness_lower(scaled, result, d, y, have_y, bracket.refused);
-  if (lower > -kInfinity) bracket.lower_source = "witness";
-  std::string surface_refused;
-  const double enclosed = surface_lower(points, scaled, result.surface, d, surface_refused, bracket.exact_signs);
-  if (enclosed > lower) lower = enclosed, bracket.lower_source = "surface";
-  if (bracket.refused.empty()) bracket.refused = surface_refused;
-
-  double upper = kInfinity;
-  Direction u{};
-  const auto try_direction = [&](const Direction& direction) {
-    const double value = upper_support(scaled, direction, d);
-    if (value < upper) upper = value, bracket.upper_source = "direction";
-  };
-  if (result.nearest_normal.size() == d && normalise(result.nearest_normal.data(), d, u)) {
-    try_direction(u);
-    for (int c = 0; c < d; ++c) u[static_cast<std::size_t>(c)] = -u[static_cast<std::size_t>(c)];
-    try_direction(u);
-  }
-  if (result.witness_normal.size() == d && normalise(result.witness_normal.data(), d, u)) try_direction(u);
-  if (have_y) {
-    for (int c = 0; c < d; ++c) y[static_cast<std::size_t>(c)] = -y[static_cast<std::size_t>(c)];
-    if (normalise(y.data(), d, u)) try_direction(u);
-  }
+  double lower = -kInfinity, upper = kInfinity;
+  with_dimension(d, [&]<int D>() { prove<D>(points, scaled, result, bracket, lower, upper); });
 #if PQH_MUTANT_certify_unscale_exponent  // mutant: the bracket scaled back to input units one binade too far
   scaled.e += 1;
 #endif

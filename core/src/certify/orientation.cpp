@@ -11,36 +11,45 @@
 #include <cmath>
 #include <utility>
 
+#include "../dimension.h"
 #include "rounding.h"
 
 namespace pqh::certify_detail {
 namespace {
 
-template <int D>
-using Matrix = std::array<std::array<double, D>, D>;  // [row][column]
 // sqrt(d), rounded up (the bound's 1 + 1e-12 covers the rest).
 constexpr double kRoot[9] = {0, 1, 1.4142135623730952, 1.7320508075688774, 2, 2.2360679774997899,
                              2.4494897427831783, 2.6457513110645907, 2.8284271247461903};
 
-// Gaussian elimination with partial pivoting on A, whose columns each have their largest entry in
-// [2^-100, 2), every entry within 2^-1075 of the exact one times the column's power of two. Theorem 9.3 of Higham: L U = P A + E with |E| <= gamma_d |L| |U|. Every |l_ij| <= 1, so
-// column k of |L| |U| is at most c_k = sum_{j<=k} |u_jk| entrywise, and Hadamard's inequality,
-// applied to each of the 2^d - 1 terms that multilinearity gives for det(LU - E) - det(LU), bounds
-// |det(P A) - prod u_kk| by ((1 + gamma_d)^d - 1) d^(d/2) prod c_k. kTiny in c_k covers underflow.
-// D is a template parameter so that the loops unroll; a is eliminated in place.
-template <int D>
-int filtered_sign(Matrix<D>& a) {
+// Gaussian elimination with partial pivoting of the K matrices [a_0 .. a_{D-2}, a_{D-1+t}],
+// t < K, held as one D x (D - 1 + K) matrix a ([row][column]) whose columns each have their largest
+// entry in [2^-100, 2), every entry within 2^-1075 of the exact one times the column's power of two.
+// A step chooses its pivot from its own column, so the K eliminations share their first D - 1
+// steps, and each last column takes exactly the operations its own elimination would: each
+// signs[t] is what eliminating that d x d matrix alone gives. Theorem 9.3 of Higham: L U = P A + E
+// with |E| <= gamma_d |L| |U|. Every |l_ij| <= 1, so column k of |L| |U| is at most
+// c_k = sum_{j<=k} |u_jk| entrywise, and Hadamard's inequality, applied to each of the 2^d - 1
+// terms that multilinearity gives for det(LU - E) - det(LU), bounds |det(P A) - prod u_kk| by
+// ((1 + gamma_d)^d - 1) d^(d/2) prod c_k. kTiny in c_k covers underflow. signs[t] is 0 where the
+// filter cannot decide. D and K are template parameters so that the loops unroll; a is eliminated
+// in place.
+template <int D, int K>
+void filtered_signs(std::array<std::array<double, D - 1 + K>, D>& a, int* signs) {
+  constexpr int kColumns = D - 1 + K;
   int sign = 1;
-  for (int k = 0; k < D; ++k) {
+  for (int k = 0; k + 1 < D; ++k) {
     int pivot = k;
     for (int r = k + 1; r < D; ++r) {
       if (std::abs(a[r][k]) > std::abs(a[pivot][k])) pivot = r;
     }
-    if (a[pivot][k] == 0.0) return 0;  // undecided: the exact sign decides
+    if (a[pivot][k] == 0.0) {  // undecided: the exact signs decide
+      for (int t = 0; t < K; ++t) signs[t] = 0;
+      return;
+    }
     if (pivot != k) std::swap(a[pivot], a[k]), sign = -sign;
     for (int r = k + 1; r < D; ++r) {
       const double l = a[r][k] / a[k][k];
-      for (int c = k + 1; c < D; ++c) a[r][c] -= l * a[k][c];
+      for (int c = k + 1; c < kColumns; ++c) a[r][c] -= l * a[k][c];
     }
   }
   const double g = gamma(D);
@@ -49,27 +58,37 @@ int filtered_sign(Matrix<D>& a) {
   double bound = D * g * (1.0 + D * g) * (1.0 + 1e-12);
   double product = 1.0;
   const double root_d = kRoot[D];
-  for (int k = 0; k < D; ++k) {
+  for (int k = 0; k + 1 < D; ++k) {
     double column = kTiny;
     for (int j = 0; j <= k; ++j) column += std::abs(a[j][k]);
     bound *= column * root_d;
     product *= a[k][k];
   }
+  for (int t = 0; t < K; ++t) {
+    const int last = D - 1 + t;
+    double column = kTiny;
+    for (int j = 0; j < D; ++j) column += std::abs(a[j][last]);
+    double full = bound * (column * root_d);
+    const double value = product * a[D - 1][last];
 #if PQH_MUTANT_certify_filter_unbounded  // mutant: the float filter trusts every nonzero product
-  bound = 0.0;
+    full = 0.0;
 #endif
-  if (std::abs(product) * (1.0 - 1e-12) <= bound) return 0;
-  return product > 0.0 ? sign : -sign;
+    const bool decided = a[D - 1][last] != 0.0 && std::abs(value) * (1.0 - 1e-12) > full;
+    signs[t] = !decided ? 0 : value > 0.0 ? sign : -sign;
+  }
 }
 
-// The filter's sign, 0 when it cannot decide; its matrix holds the columns filter_column() gave.
-template <int D>
-int filtered(const double* const* filter) {
-  Matrix<D> a;
-  for (int c = 0; c < D; ++c) {
-    for (int r = 0; r < D; ++r) a[r][c] = filter[c][r];
-  }
-  return filtered_sign<D>(a);
+// The filter's signs, 0 where it cannot decide; columns[c] are the columns filter_column() gave,
+// the first D - 1 shared and then one last column per sign.
+template <int K>
+void filtered(const double* const* columns, int d, int* signs) {
+  with_dimension(d, [&]<int D>() {
+    std::array<std::array<double, D - 1 + K>, D> a;
+    for (int c = 0; c < D - 1 + K; ++c) {
+      for (int r = 0; r < D; ++r) a[r][c] = columns[c][r];
+    }
+    filtered_signs<D, K>(a, signs);
+  });
 }
 
 // The exact sign: each double is an integer times a power of two, so scaling column k by 2^-e_k
@@ -151,17 +170,30 @@ int orientation_sign(const double* const* filter, const double* const* columns, 
     if (filter[c] == nullptr) return 0;  // a vertex at the origin
   }
   int sign = 0;
-  switch (d) {
-    case 2: sign = filtered<2>(filter); break;
-    case 3: sign = filtered<3>(filter); break;
-    case 4: sign = filtered<4>(filter); break;
-    case 5: sign = filtered<5>(filter); break;
-    case 6: sign = filtered<6>(filter); break;
-    case 7: sign = filtered<7>(filter); break;
-    default: sign = filtered<8>(filter); break;
-  }
+  filtered<1>(filter, d, &sign);
   exact = sign == 0;
   return exact ? exact_sign(columns, d) : sign;
+}
+
+void orientation_signs(const double* const* filter, const double* const* columns, int d, int* signs, int& exact) {
+  exact = 0;
+  std::array<const double*, 8> one_filter{}, one_columns{};
+  for (int c = 0; c + 1 < d; ++c) one_filter[static_cast<std::size_t>(c)] = filter[c], one_columns[static_cast<std::size_t>(c)] = columns[c];
+  bool any_zero = false;
+  for (int c = 0; c < d + 1; ++c) any_zero = any_zero || filter[c] == nullptr;
+  if (any_zero) {
+    signs[0] = signs[1] = 0;  // a vertex at the origin: both determinants hold a zero column, or one does
+  } else {
+    filtered<2>(filter, d, signs);
+  }
+  for (int t = 0; t < 2; ++t) {
+    if (signs[t] != 0) continue;
+    one_filter[static_cast<std::size_t>(d - 1)] = filter[d - 1 + t];
+    one_columns[static_cast<std::size_t>(d - 1)] = columns[d - 1 + t];
+    bool one_exact = false;
+    signs[t] = orientation_sign(one_filter.data(), one_columns.data(), d, one_exact);
+    exact += one_exact ? 1 : 0;
+  }
 }
 
 }  // namespace pqh::certify_detail

@@ -15,4 +15,10 @@ bool filter_column(const double* scaled, const double* exact, int d, double* out
 /// filter left the sign to exact arithmetic.
 int orientation_sign(const double* const* filter, const double* const* columns, int d, bool& exact);
 
+/// The exact signs of det[r_0 ... r_{d-2}, a] (signs[0]) and det[r_0 ... r_{d-2}, b] (signs[1]),
+/// the two facets across a ridge: `columns` and `filter` hold d + 1 columns, r_0 ... r_{d-2}, a, b,
+/// as for orientation_sign(), and the filter eliminates the shared columns once. `exact` counts
+/// the signs left to exact arithmetic.
+void orientation_signs(const double* const* filter, const double* const* columns, int d, int* signs, int& exact);
+
 }  // namespace pqh::certify_detail
