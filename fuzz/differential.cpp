@@ -181,12 +181,16 @@ void check_against_oracle(const Points& points, const char* target, const Checks
         if (!hull.ok()) finding(target, name + " check_hull: " + hull.summary(), points);
       }
     }
+    // The answers agree within 1e-9 s. Their decisions are not compared: DESIGN.md asks a
+    // decision to match the exact sign only where |Q| > 1e-9 s, and within that band two proved
+    // answers may decide either way. Beyond it, a decision against another result's bracket puts
+    // the two answers more than 1e-9 s apart; each answer's own sign is judged by its bracket,
+    // verify() and, where sampled, the exact Q.
     if (!first) {
       first = &result;
-    } else if (result.force_closure != first->force_closure ||
-               std::abs(result.quality - first->quality) > tolerance) {
+    } else if (!(std::abs(result.quality - first->quality) <= tolerance)) {
       finding(target, name + " and " + std::string(to_string(first->algorithm)) + " disagree: " +
-                          std::to_string(result.quality) + " vs " + std::to_string(first->quality),
+                          number(result.quality) + " vs " + number(first->quality),
               points);
     }
   }

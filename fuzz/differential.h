@@ -48,7 +48,8 @@ inline constexpr Eigen::Index kAlwaysExactPoints = 8;
 ///   quality, or certified with error_bound above the decision band (1e-9 s);
 /// - the four proved brackets [lower_bound, upper_bound] with an empty intersection (they all hold
 ///   the same exact Q);
-/// - the algorithms disagreeing (decision, or quality beyond 1e-9 s);
+/// - the algorithms' qualities more than 1e-9 s apart (their decisions may differ within that
+///   band, as DESIGN.md allows);
 /// - oracle::verify() (exact, no exact hull) failing on the certificate of the algorithms `checks`
 ///   names, or the bracket verify() proves missing the result's own bracket;
 /// - check_hull() failures on the hulls `checks` names.

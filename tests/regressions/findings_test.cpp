@@ -251,6 +251,31 @@ TEST(Regression, SubnormalBracketsAreOneSpacingWide) {
   }
 }
 
+// 14 points in 5-D at s = 4.9e5 whose exact Q, about 2.0e-8, lies deep inside the band
+// 1e-9 s = 4.9e-4. quickhull sets two points aside and answers 0, certified (its bracket holds 0
+// within the band); pqh, pqh-heap and pqh-fast prove Q > 0. DESIGN.md asks a decision to match
+// the exact sign only beyond the band, so every answer is right, and the fuzz targets compare
+// answers, not decisions (fuzz_replay_quality_diff replays this file through them).
+TEST(Regression, DecisionsWithinTheBandMayDiffer) {
+  const Points points = decoded("corpus/quality_diff/regression-decisions-within-the-band-may-differ.bin");
+  const oracle::ExactResult exact = oracle::exact_quality(points);
+  const double band = 1e-9 * points.cwiseAbs().maxCoeff();
+  ASSERT_GT(exact.quality, 0.0) << "the premise: force closure";
+  ASSERT_LT(exact.quality, band) << "the premise: within the band";
+  int force_closure = 0;
+  for (const Algorithm algorithm : {Algorithm::quickhull, Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
+    const Result result = quality(points, algorithm);
+    EXPECT_TRUE(result.certified) << to_string(algorithm);
+    const oracle::Agreement agreement = oracle::compare(points, result, exact);
+    EXPECT_TRUE(agreement.agree) << to_string(algorithm) << "\n" << failures(agreement.findings);
+    const oracle::Verdict verdict = oracle::verify(points, result);
+    EXPECT_TRUE(verdict.ok) << to_string(algorithm) << "\n" << failures(verdict.findings);
+    force_closure += result.force_closure ? 1 : 0;
+  }
+  EXPECT_GT(force_closure, 0) << "the premise: some algorithm proves force closure";
+  EXPECT_LT(force_closure, 4) << "the premise: some algorithm answers 0 within the band";
+}
+
 // 14 thin 4-D points near (-1.6e308, 1.5e308, -1.7e308, 4.7e307), the origin outside: the exact
 // distance exceeds the largest double, so no double can be the answer. Every algorithm says so
 // with numerical_failure and a message that gives s in 17 digits, and the fuzz targets accept that
