@@ -31,24 +31,29 @@ constexpr double kRoot[9] = {0, 1, 1.4142135623730952, 1.7320508075688774, 2, 2.
 // c_k = sum_{j<=k} |u_jk| entrywise, and Hadamard's inequality, applied to each of the 2^d - 1
 // terms that multilinearity gives for det(LU - E) - det(LU), bounds |det(P A) - prod u_kk| by
 // ((1 + gamma_d)^d - 1) d^(d/2) prod c_k. kTiny in c_k covers underflow. signs[t] is 0 where the
-// filter cannot decide. D and K are template parameters so that the loops unroll; a is eliminated
-// in place.
+// filter cannot decide. D and K are template parameters, and each loop is unrolled in full, so that
+// trip counts depending on k are constants; a is eliminated in place.
 template <int D, int K>
 void filtered_signs(std::array<std::array<double, D - 1 + K>, D>& a, int* signs) {
   constexpr int kColumns = D - 1 + K;
   int sign = 1;
+  #pragma GCC unroll 8
   for (int k = 0; k + 1 < D; ++k) {
     int pivot = k;
+    #pragma GCC unroll 8
     for (int r = k + 1; r < D; ++r) {
       if (std::abs(a[r][k]) > std::abs(a[pivot][k])) pivot = r;
     }
     if (a[pivot][k] == 0.0) {  // undecided: the exact signs decide
+      #pragma GCC unroll 8
       for (int t = 0; t < K; ++t) signs[t] = 0;
       return;
     }
     if (pivot != k) std::swap(a[pivot], a[k]), sign = -sign;
+    #pragma GCC unroll 8
     for (int r = k + 1; r < D; ++r) {
       const double l = a[r][k] / a[k][k];
+      #pragma GCC unroll 8
       for (int c = k + 1; c < kColumns; ++c) a[r][c] -= l * a[k][c];
     }
   }
@@ -58,15 +63,19 @@ void filtered_signs(std::array<std::array<double, D - 1 + K>, D>& a, int* signs)
   double bound = D * g * (1.0 + D * g) * (1.0 + 1e-12);
   double product = 1.0;
   const double root_d = kRoot[D];
+  #pragma GCC unroll 8
   for (int k = 0; k + 1 < D; ++k) {
     double column = kTiny;
+    #pragma GCC unroll 8
     for (int j = 0; j <= k; ++j) column += std::abs(a[j][k]);
     bound *= column * root_d;
     product *= a[k][k];
   }
+  #pragma GCC unroll 8
   for (int t = 0; t < K; ++t) {
     const int last = D - 1 + t;
     double column = kTiny;
+    #pragma GCC unroll 8
     for (int j = 0; j < D; ++j) column += std::abs(a[j][last]);
     double full = bound * (column * root_d);
     const double value = product * a[D - 1][last];

@@ -239,17 +239,19 @@ bool Engine<D>::build_horizon(std::int32_t apex) {
   for (std::size_t k = 0; k < horizon_.size(); ++k) {
     const HorizonRidge& ridge = horizon_[k];
     const FacetRecord<D>& visible = arena_[ridge.visible];
+    // The ridge's vertices, sorted once: each sub-ridge's key leaves one of them out.
+    std::array<std::int32_t, D - 1> sorted{};
+    for (int v = 0, m = 0; v < D && m < D - 1; ++v) {
+      if (v != ridge.slot) sorted[static_cast<std::size_t>(m++)] = visible.vertices[static_cast<std::size_t>(v)];
+    }
+    std::sort(sorted.begin(), sorted.end());
     for (int j = 0; j < D; ++j) {
       if (j == ridge.slot) continue;
       SubRidge sub{};
+      const std::int32_t left_out = visible.vertices[static_cast<std::size_t>(j)];
       int m = 0;
-      for (int v = 0; v < D; ++v) {
-        if (v != j && v != ridge.slot) sub.key[static_cast<std::size_t>(m++)] = visible.vertices[static_cast<std::size_t>(v)];
-      }
-      for (int a = 1; a < m; ++a) {  // insertion sort: at most 6 keys
-        for (int b = a; b > 0 && sub.key[static_cast<std::size_t>(b - 1)] > sub.key[static_cast<std::size_t>(b)]; --b) {
-          std::swap(sub.key[static_cast<std::size_t>(b - 1)], sub.key[static_cast<std::size_t>(b)]);
-        }
+      for (const std::int32_t v : sorted) {  // a facet's vertices are distinct: D - 2 keys
+        if (v != left_out && m < static_cast<int>(sub.key.size())) sub.key[static_cast<std::size_t>(m++)] = v;
       }
       sub.facet = static_cast<std::int32_t>(k);
       sub.slot = j;

@@ -105,7 +105,9 @@ void orient_plane(const std::array<const double*, D>& vertices, const double* in
 /// edge matrix [v_1 - v_0, ..., v_{d-1} - v_0]. The last column of Q is the unit normal, exactly
 /// orthogonal to the edges up to rounding whatever the conditioning (a Gaussian solve is not), and
 /// with the apex column last, |R_{d-2,d-2}| is the apex's height over the ridge. The normal is
-/// oriented so that `interior` lies on its negative side.
+/// oriented so that `interior` lies on its negative side. Every loop is unrolled in full
+/// (`#pragma GCC unroll`), so the trip counts that depend on k become constants: the same
+/// operations in the same order, a third fewer instructions (docs/benchmarks.md, "levers").
 template <int D>
 Plane<D> plane_through(const std::array<const double*, D>& vertices, const double* interior, bool thinnest = false) {
   constexpr int kColumns = D - 1;
@@ -113,8 +115,10 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
   double beta[kColumns];
   double diagonal[kColumns];
   Plane<D> plane;
+  #pragma GCC unroll 8
   for (int c = 0; c < kColumns; ++c) {
     double length2 = 0.0;
+    #pragma GCC unroll 8
     for (int r = 0; r < D; ++r) {
       columns[c][r] = vertices[c + 1][r] - vertices[0][r];
       length2 += columns[c][r] * columns[c][r];
@@ -122,20 +126,26 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
     plane.max_edge = length2 > plane.max_edge ? length2 : plane.max_edge;
   }
   plane.max_edge = std::sqrt(plane.max_edge);  // it held the squared length until here
+  #pragma GCC unroll 8
   for (int k = 0; k < kColumns; ++k) {
     double norm2 = 0.0;
+    #pragma GCC unroll 8
     for (int r = k; r < D; ++r) norm2 += columns[k][r] * columns[k][r];
     const double norm = std::sqrt(norm2);
     const double alpha = columns[k][k] >= 0.0 ? -norm : norm;
     // Householder vector v = x - alpha e_k, stored in place of column k (rows k..D-1).
     columns[k][k] -= alpha;
     double v2 = 0.0;
+    #pragma GCC unroll 8
     for (int r = k; r < D; ++r) v2 += columns[k][r] * columns[k][r];
     beta[k] = v2 > 0.0 ? 2.0 / v2 : 0.0;
+    #pragma GCC unroll 8
     for (int c = k + 1; c < kColumns; ++c) {
       double s = 0.0;
+      #pragma GCC unroll 8
       for (int r = k; r < D; ++r) s += columns[k][r] * columns[c][r];
       s *= beta[k];
+      #pragma GCC unroll 8
       for (int r = k; r < D; ++r) columns[c][r] -= s * columns[k][r];
     }
     diagonal[k] = alpha;
@@ -147,10 +157,13 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
   // normal = H_0 H_1 ... H_{d-2} e_{d-1}
   Vector<D> x{};
   x[D - 1] = 1.0;
+  #pragma GCC unroll 8
   for (int k = kColumns - 1; k >= 0; --k) {
     double s = 0.0;
+    #pragma GCC unroll 8
     for (int r = k; r < D; ++r) s += columns[k][r] * x[r];
     s *= beta[k];
+    #pragma GCC unroll 8
     for (int r = k; r < D; ++r) x[r] -= s * columns[k][r];
   }
   orient_plane<D>(vertices, interior, x, plane);
