@@ -299,6 +299,30 @@ TEST(Regression, AHullFartherThanTheLargestDoubleIsAStatus) {
   }
 }
 
+// 17 points in 4-D at s = 1.7e308, the origin on the hull within the band: quickhull's hull has
+// facets whose planes lie farther from the origin than the largest double, exported with the
+// offset inf. check_hull() checks in the input's units scaled by 2^-e (exact), where such a facet's
+// offset is the mean of n . v over its vertices, so the hull passes, and a facet turned inside
+// out is still refused there.
+TEST(Regression, FacetsFartherThanTheLargestDoubleAreChecked) {
+  const Points points = decoded("corpus/quality_diff/regression-facets-farther-than-the-largest-double.bin");
+  Options options;
+  options.keep_hull = true;
+  const Result result = quality(points, Algorithm::quickhull, options);
+  ASSERT_EQ(result.status, Status::ok) << result.message;
+  std::size_t beyond = result.hull.size();
+  for (std::size_t k = 0; k < result.hull.size(); ++k) {
+    if (std::isinf(result.hull[k].offset)) beyond = k;
+  }
+  ASSERT_LT(beyond, result.hull.size()) << "the premise: a facet's offset overflows";
+  const HullCheck check = check_hull(points, result, options);
+  EXPECT_TRUE(check.ok()) << check.summary();
+  std::vector<Facet> flipped = result.hull;
+  flipped[beyond].normal = -flipped[beyond].normal;
+  flipped[beyond].offset = -flipped[beyond].offset;
+  EXPECT_FALSE(check_hull(points, flipped, options).ok()) << "a facet turned inside out";
+}
+
 // 8 points in 3-D, point-symmetric with collinear triples through the centre, whose nearest face
 // holds five points and two more lie within 1e-9 of it. A major cycle can fail to lower |x|^2 in
 // doubles (the decrease is about gap^2); stopping there leaves a certified width of 2.4e-9 s, and

@@ -13,28 +13,32 @@ namespace {
 
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2;
 
-class Collector {
- public:
-  Collector(HullCheck& check, std::size_t limit) : check_(check), limit_(limit) {}
-  void add(HullFailure failure, std::int32_t facet, std::int32_t other, const std::string& message) {
-    if (check_.failures.size() < limit_) check_.failures.push_back({failure, facet, other, message});
-  }
-  [[nodiscard]] bool full() const { return check_.failures.size() >= limit_; }
-
- private:
-  HullCheck& check_;
-  std::size_t limit_;
-};
-
-double signed_distance(const Facet& facet, const Points& points, std::int32_t index) {
-  return facet.normal.dot(points.col(index)) - facet.offset;
-}
-
 std::string number(double value) {
   std::ostringstream text;
   text.precision(3);
   text << value;
   return text.str();
+}
+
+// The failures found, and the units the checks run in: the input's scaled by 2^-exponent, so that
+// a length is reported in the input's units as 2^exponent times the checked one.
+class Collector {
+ public:
+  Collector(HullCheck& check, std::size_t limit, int exponent = 0) : check_(check), limit_(limit), exponent_(exponent) {}
+  void add(HullFailure failure, std::int32_t facet, std::int32_t other, const std::string& message) {
+    if (check_.failures.size() < limit_) check_.failures.push_back({failure, facet, other, message});
+  }
+  [[nodiscard]] bool full() const { return check_.failures.size() >= limit_; }
+  [[nodiscard]] std::string length(double value) const { return number(std::ldexp(value, exponent_)); }
+
+ private:
+  HullCheck& check_;
+  std::size_t limit_;
+  int exponent_;
+};
+
+double signed_distance(const Facet& facet, const Points& points, std::int32_t index) {
+  return facet.normal.dot(points.col(index)) - facet.offset;
 }
 
 // The thinnest height of a simplex, whatever the order of its vertices: with E = QR the edges
@@ -121,8 +125,8 @@ bool check_facet(const Points& points, const Facet& facet, std::int32_t k, doubl
     const double off = std::abs(signed_distance(facet, points, v));
     if (off > tolerance.at(points.col(v))) {
       out.add(HullFailure::vertex_off_hyperplane, k, v,
-              "vertex " + std::to_string(v) + " of facet " + std::to_string(k) + " is " + number(off) +
-                  " off its hyperplane (tolerance " + number(tolerance.at(points.col(v))) + ")");
+              "vertex " + std::to_string(v) + " of facet " + std::to_string(k) + " is " + out.length(off) +
+                  " off its hyperplane (tolerance " + out.length(tolerance.at(points.col(v))) + ")");
     }
   }
   return true;
@@ -166,8 +170,8 @@ void check_links(const Points& points, const std::vector<Facet>& hull, const std
       const double beyond = signed_distance(facet, points, far);
       if (beyond > tolerance.at(points.col(far))) {
         out.add(HullFailure::non_convex_ridge, k, g,
-                pair + ": far vertex " + std::to_string(far) + " lies " + number(beyond) +
-                    " beyond (tolerance " + number(tolerance.at(points.col(far))) + ")");
+                pair + ": far vertex " + std::to_string(far) + " lies " + out.length(beyond) +
+                    " beyond (tolerance " + out.length(tolerance.at(points.col(far))) + ")");
       }
     }
   }
@@ -199,10 +203,12 @@ std::string HullCheck::summary() const {
   return text;
 }
 
-HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const Options& options,
-                     const CheckHullOptions& check) {
+namespace {
+
+HullCheck check_in_units(const Points& points, const std::vector<Facet>& hull, const Options& options,
+                         const CheckHullOptions& check, int exponent) {
   HullCheck result;
-  Collector out(result, check.max_failures);
+  Collector out(result, check.max_failures, exponent);
   const auto d = static_cast<std::size_t>(points.rows());
   const double s = points.size() > 0 ? points.cwiseAbs().maxCoeff() : 0.0;
   const double eps = options.rounding_factor * static_cast<double>(d) * kUnitRoundoff * s;
@@ -242,7 +248,7 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
     const double beyond = facet.normal.dot(centroid) - facet.offset;
     if (beyond > tolerances[static_cast<std::size_t>(k)].at(centroid)) {
       out.add(HullFailure::wrong_orientation, k, -1,
-              "facet " + std::to_string(k) + " has the vertex centroid " + number(beyond) + " beyond it");
+              "facet " + std::to_string(k) + " has the vertex centroid " + out.length(beyond) + " beyond it");
     }
   }
   if (static_cast<std::int64_t>(hull.size()) * points.cols() > check.max_point_tests) return result;
@@ -254,13 +260,42 @@ HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const
       const double beyond = signed_distance(facet, points, p);
       if (beyond > tolerance.at(points.col(p)) && !waiting[static_cast<std::size_t>(p)]) {
         out.add(HullFailure::point_outside_facet, k, p,
-                "point " + std::to_string(p) + " lies " + number(beyond) + " beyond facet " + std::to_string(k) +
-                    " and in no outside set (tolerance " + number(tolerance.at(points.col(p))) + ")");
+                "point " + std::to_string(p) + " lies " + out.length(beyond) + " beyond facet " + std::to_string(k) +
+                    " and in no outside set (tolerance " + out.length(tolerance.at(points.col(p))) + ")");
         break;
       }
     }
   }
   return result;
+}
+
+}  // namespace
+
+// Checked in the input's units scaled by 2^-e, s 2^-e in [1, 2): exact for the points, the offsets
+// and the tolerances, which all scale with s. A facet whose plane lies farther from the origin
+// than the largest double is exported with the offset inf; in these units its offset is the
+// mean of n . v over its vertices, as the engine's own was.
+HullCheck check_hull(const Points& points, const std::vector<Facet>& hull, const Options& options,
+                     const CheckHullOptions& check) {
+  const double s = points.size() > 0 ? points.cwiseAbs().maxCoeff() : 0.0;
+  const int e = s > 0.0 && std::isfinite(s) ? std::ilogb(s) : 0;
+  if (e == 0) return check_in_units(points, hull, options, check, 0);
+  const Points scaled = points.unaryExpr([e](double v) { return std::ldexp(v, -e); });
+  std::vector<Facet> facets = hull;
+  for (Facet& facet : facets) {
+    facet.offset = std::ldexp(facet.offset, -e);
+    const bool listed = std::all_of(facet.vertices.begin(), facet.vertices.end(),
+                                    [&](std::int32_t v) { return v >= 0 && v < scaled.cols(); });
+    if (std::isinf(facet.offset) && facet.normal.size() == scaled.rows() && facet.normal.allFinite() && listed &&
+        !facet.vertices.empty()) {
+      double sum = 0.0;
+      for (const std::int32_t v : facet.vertices) sum += facet.normal.dot(scaled.col(v));
+      facet.offset = sum / static_cast<double>(facet.vertices.size());
+    }
+  }
+  CheckHullOptions units = check;
+  units.extra_tolerance = std::ldexp(check.extra_tolerance, -e);
+  return check_in_units(scaled, facets, options, units, e);
 }
 
 HullCheck check_hull(const Points& points, const Result& result, const Options& options,
