@@ -72,21 +72,21 @@ Experiment with_ratio(const std::string& name, const std::string& group, const s
 TEST(TargetLines, SayMetOrNotMetWithTheMeasuredValue) {
   const std::vector<Experiment> experiments{
       with_ratio("fig3", "n=10000", "all", Algorithm::pqh_heap, 150.0),
-      with_ratio("fig6", "k=32", "fc", Algorithm::pqh_heap, 250.0),
+      with_ratio("fig6", "k=32", "fc", Algorithm::pqh_heap, 1250.0),
   };
   const std::vector<std::string> lines = target_lines(experiments);
   ASSERT_EQ(lines.size(), 5u);
-  EXPECT_TRUE(contains(lines[0], ": 150x (target >= 100x): met")) << lines[0];
+  EXPECT_TRUE(contains(lines[0], ": 150x (target >= 200x): NOT met")) << lines[0];
   EXPECT_TRUE(contains(lines[1], "not measured")) << lines[1];
-  EXPECT_TRUE(contains(lines[2], ": 250x (target >= 300x): NOT met")) << lines[2];
+  EXPECT_TRUE(contains(lines[2], ": 1.25e+03x (target >= 1e+03x): met")) << lines[2];
   EXPECT_TRUE(contains(lines[3], "not measured")) << lines[3];
   EXPECT_TRUE(contains(lines[4], "not measured")) << lines[4];
 }
 
 TEST(TargetLines, TurnTheQuickhullRatioIntoATimeFactor) {
-  // qhull / quickhull = 0.5 means quickhull takes 2x qhull's time: over the 1.5x budget.
+  // qhull / quickhull = 0.5 means quickhull takes 2x qhull's time: over the 1x budget.
   const std::vector<Experiment> experiments{with_ratio("fig3", "n=10000", "all", Algorithm::quickhull, 0.5)};
-  EXPECT_TRUE(contains(target_lines(experiments)[3], ": 2x (target <= 1.5x): NOT met")) << target_lines(experiments)[3];
+  EXPECT_TRUE(contains(target_lines(experiments)[3], ": 2x (target <= 1x): NOT met")) << target_lines(experiments)[3];
 }
 
 TEST(SummaryMarkdown, HasTheRunSettingsTargetsAndVerdict) {

@@ -80,15 +80,15 @@ std::string experiment_command(const Experiment& experiment, const RunInfo& info
 std::vector<std::string> target_lines(const std::vector<Experiment>& experiments) {
   std::vector<std::string> lines;
   lines.push_back(target("10k cube (fig3), pqh-heap, median qhull/ours time",
-                         ratio_median(experiments, "fig3", "n=10000", "all", Algorithm::pqh_heap), 100.0, true, "x"));
+                         ratio_median(experiments, "fig3", "n=10000", "all", Algorithm::pqh_heap), 200.0, true, "x"));
   const double at_10k = ratio_median(experiments, "fig4", "n=10000", "all", Algorithm::pqh_heap);
   const double at_40k = ratio_median(experiments, "fig4", "n=40000", "all", Algorithm::pqh_heap);
-  lines.push_back(target("fig4, pqh-heap, median ratio at 40k / median ratio at 10k", at_40k / at_10k, 2.0, true, "x"));
+  lines.push_back(target("fig4, pqh-heap, median ratio at 40k / median ratio at 10k", at_40k / at_10k, 1.5, true, "x"));
   lines.push_back(target("force-closure 4 x 32 grasps (fig6 fc), pqh-heap, median qhull/ours time",
-                         ratio_median(experiments, "fig6", "k=32", "fc", Algorithm::pqh_heap), 300.0, true, "x"));
-  // quickhull at most 1.5 x qhull's time is a ratio qhull/quickhull of at least 1/1.5.
+                         ratio_median(experiments, "fig6", "k=32", "fc", Algorithm::pqh_heap), 1000.0, true, "x"));
+  // quickhull at most qhull's time is a ratio qhull/quickhull of at least 1.
   const double quickhull = ratio_median(experiments, "fig3", "n=10000", "all", Algorithm::quickhull);
-  lines.push_back(target("full quickhull (fig3), median quickhull time / qhull time", 1.0 / quickhull, 1.5, false, "x"));
+  lines.push_back(target("full quickhull (fig3), median quickhull time / qhull time", 1.0 / quickhull, 1.0, false, "x"));
   double best = NAN;
   std::string best_name = "any";
   if (const Experiment* fig6 = find_experiment(experiments, "fig6")) {
@@ -102,7 +102,7 @@ std::vector<std::string> target_lines(const std::vector<Experiment>& experiments
     }
   }
   lines.push_back(target("non-force-closure 4 x 32 grasps (fig6 nfc), best algorithm (" + best_name +
-                             "), median qhull/ours time", best, 30.0, true, "x"));
+                             "), median qhull/ours time", best, 1000.0, true, "x"));
   return lines;
 }
 
