@@ -56,6 +56,13 @@ FilterColumns filter_columns(const std::vector<std::vector<double>>& columns, in
   return out;
 }
 
+// The d x d matrix of a pair's ridge columns and its apex t.
+std::vector<std::vector<double>> with_apex(const std::vector<std::vector<double>>& columns, int d, int t) {
+  std::vector<std::vector<double>> own(columns.begin(), columns.begin() + d - 1);
+  own.push_back(columns[static_cast<std::size_t>(d - 1 + t)]);
+  return own;
+}
+
 int filtered(const std::vector<std::vector<double>>& columns, int d, bool& exact) {
   const FilterColumns prepared = filter_columns(columns, d);
   return orientation_sign(prepared.filters.data(), prepared.columns.data(), d, exact);
@@ -127,9 +134,7 @@ TEST(CertifyOrientation, PairedSignsAcrossARidgeMatchExactArithmetic) {
     orientation_signs(prepared.filters.data(), prepared.columns.data(), d, signs, exact);
     exact_count += exact;
     for (int t = 0; t < 2; ++t) {
-      std::vector<std::vector<double>> own(columns.begin(), columns.begin() + d - 1);
-      own.push_back(columns[static_cast<std::size_t>(d - 1 + t)]);
-      ASSERT_EQ(signs[t], rational_sign(own, d)) << "trial " << trial << ", d = " << d << ", apex " << t;
+      ASSERT_EQ(signs[t], rational_sign(with_apex(columns, d, t), d)) << "trial " << trial << ", d = " << d << ", apex " << t;
     }
   }
   EXPECT_GT(exact_count, 100) << "the trials should reach the exact path";
@@ -149,9 +154,7 @@ TEST(CertifyOrientation, WellConditionedPairsNeedNoExactArithmetic) {
     orientation_signs(prepared.filters.data(), prepared.columns.data(), d, signs, exact);
     EXPECT_EQ(exact, 0) << "trial " << trial;
     for (int t = 0; t < 2; ++t) {
-      std::vector<std::vector<double>> own(columns.begin(), columns.begin() + d - 1);
-      own.push_back(columns[static_cast<std::size_t>(d - 1 + t)]);
-      EXPECT_EQ(signs[t], rational_sign(own, d)) << "trial " << trial << ", apex " << t;
+      EXPECT_EQ(signs[t], rational_sign(with_apex(columns, d, t), d)) << "trial " << trial << ", apex " << t;
     }
   }
 }

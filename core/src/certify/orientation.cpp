@@ -186,21 +186,22 @@ int orientation_sign(const double* const* filter, const double* const* columns, 
 
 void orientation_signs(const double* const* filter, const double* const* columns, int d, int* signs, int& exact) {
   exact = 0;
-  std::array<const double*, 8> one_filter{}, one_columns{};
-  for (int c = 0; c + 1 < d; ++c) one_filter[static_cast<std::size_t>(c)] = filter[c], one_columns[static_cast<std::size_t>(c)] = columns[c];
-  bool any_zero = false;
-  for (int c = 0; c < d + 1; ++c) any_zero = any_zero || filter[c] == nullptr;
-  if (any_zero) {
-    signs[0] = signs[1] = 0;  // a vertex at the origin: both determinants hold a zero column, or one does
-  } else {
+  const bool zero_column = std::find(filter, filter + d + 1, nullptr) != filter + d + 1;  // a vertex at the origin
+  if (!zero_column) {
     filtered<2>(filter, d, signs);
+    if (signs[0] != 0 && signs[1] != 0) return;
   }
+  // The rest one at a time: the filter alone on [r, apex] would repeat the same operations, so an
+  // undecided sign goes to exact arithmetic; a zero column gets orientation_sign()'s 0.
+  std::array<const double*, 8> one_filter{}, one_columns{};
+  std::copy(filter, filter + d - 1, one_filter.begin());
+  std::copy(columns, columns + d - 1, one_columns.begin());
   for (int t = 0; t < 2; ++t) {
-    if (signs[t] != 0) continue;
+    if (!zero_column && signs[t] != 0) continue;
     one_filter[static_cast<std::size_t>(d - 1)] = filter[d - 1 + t];
     one_columns[static_cast<std::size_t>(d - 1)] = columns[d - 1 + t];
-    bool one_exact = false;
-    signs[t] = orientation_sign(one_filter.data(), one_columns.data(), d, one_exact);
+    bool one_exact = !zero_column;
+    signs[t] = zero_column ? orientation_sign(one_filter.data(), one_columns.data(), d, one_exact) : exact_sign(one_columns.data(), d);
     exact += one_exact ? 1 : 0;
   }
 }
