@@ -97,3 +97,9 @@ if(NOT PQH_LIBFUZZER)
   add_executable(fuzz_encode_seed encode_seed.cpp)
   target_link_libraries(fuzz_encode_seed PRIVATE pqh_fuzz_support pqh_warnings)
 endif()
+
+# Runs the four core algorithms alone over decoded corpus files, for `ci/profile --corpus-ab`.
+if(NOT PQH_LIBFUZZER)
+  add_executable(fuzz_core_replay core_replay.cpp)
+  target_link_libraries(fuzz_core_replay PRIVATE pqh_fuzz_support pqh_warnings)
+endif()

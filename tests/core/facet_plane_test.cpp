@@ -35,7 +35,7 @@ mpq_class determinant(std::vector<std::vector<mpq_class>> a) {
 }
 
 template <int D>
-double sin2_from_exact(const std::array<Vector<D>, D>& v, const Vector<D>& normal) {
+double sin2_from_exact(const std::array<Vector<D>, D>& v, const Vector<D>& normal, int* sign = nullptr) {
   mpq_class dot = 0, n2 = 0, exact2 = 0;
   for (int i = 0; i < D; ++i) {
     std::vector<std::vector<mpq_class>> minor;
@@ -51,6 +51,7 @@ double sin2_from_exact(const std::array<Vector<D>, D>& v, const Vector<D>& norma
     n2 += mpq_class(normal[i]) * mpq_class(normal[i]);
     exact2 += component * component;
   }
+  if (sign != nullptr) *sign = sgn(dot);  // against the cofactors, not just up to sign
   const mpq_class sin2 = 1 - dot * dot / (n2 * exact2);
   return sin2.get_d();
 }
@@ -126,6 +127,56 @@ TEST(FacetPlane, ExactNormalHoldsItsTiltInEveryDimension) {
   check(std::integral_constant<int, 2>{});
   check(std::integral_constant<int, 3>{});
   check(std::integral_constant<int, 4>{});
+  check(std::integral_constant<int, 6>{});
+  check(std::integral_constant<int, 8>{});
+}
+
+// The elimination's pivoting: simplices whose edge matrix has a zero column (all vertices share a
+// coordinate: the normal is that axis, and the elimination must take a later column) or a zero
+// leading entry (the first edge flat in coordinate 0: a row swap), with each coordinate at its own
+// binary order of magnitude (2^-600 .. 2^600). The normal holds its tilt and points along the
+// cofactors of the edges, whatever columns and rows were swapped.
+TEST(FacetPlane, ExactNormalPivotsOnZeroColumnsAndRows) {
+  const std::uint32_t seed = 11;
+  std::printf("seed %u\n", seed);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> binade(-600, 600);
+  const auto check = [&](auto dimension) {
+    constexpr int D = decltype(dimension)::value;
+    std::uniform_int_distribution<int> coordinate(0, D - 1);
+    for (int trial = 0; trial < 30; ++trial) {
+      std::array<double, D> scale{};
+      for (double& x : scale) x = std::ldexp(1.0, binade(random));
+      std::array<Vector<D>, D> v{};
+      for (auto& vertex : v) {
+        for (int r = 0; r < D; ++r) vertex[static_cast<std::size_t>(r)] = scale[static_cast<std::size_t>(r)] * unit(random);
+      }
+      const int shared = coordinate(random);
+      if (trial % 3 == 0) {
+        for (auto& vertex : v) vertex[static_cast<std::size_t>(shared)] = v[0][static_cast<std::size_t>(shared)];
+      } else if (trial % 3 == 1) {
+        v[1][0] = v[0][0];
+      } else if (D > 2) {  // both: a zero column and a zero leading entry (in 2-D, one vertex twice)
+        for (auto& vertex : v) vertex[static_cast<std::size_t>(shared)] = v[0][static_cast<std::size_t>(shared)];
+        v[1][0] = v[0][0];
+      }
+      std::array<const double*, D> corners{};
+      for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)].data();
+      Vector<D> normal{};
+      double tilt = 0.0;
+      ASSERT_TRUE(exact_unit_normal(corners.data(), D, normal.data(), tilt)) << D << " " << trial;
+      int sign = 0;
+      EXPECT_LE(sin2_from_exact<D>(v, normal, &sign), tilt * tilt) << D << " " << trial;
+      EXPECT_EQ(sign, 1) << D << " " << trial;
+      if (trial % 3 == 0 || (trial % 3 == 2 && D > 2)) {
+        EXPECT_EQ(std::abs(normal[static_cast<std::size_t>(shared)]), 1.0) << D << " " << trial;
+      }
+    }
+  };
+  check(std::integral_constant<int, 2>{});
+  check(std::integral_constant<int, 3>{});
+  check(std::integral_constant<int, 5>{});
   check(std::integral_constant<int, 6>{});
   check(std::integral_constant<int, 8>{});
 }

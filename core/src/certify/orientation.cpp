@@ -100,11 +100,29 @@ void filtered(const double* const* columns, int d, int* signs) {
   });
 }
 
+// The integers of one exact sign, kept per thread so that their limbs are allocated once and grow
+// only past the largest call so far.
+struct Workspace {
+  mpz_t m[8][8];
+  mpz_t previous, t;
+  Workspace() {
+    for (auto& row : m) for (auto& x : row) mpz_init(x);
+    mpz_init(previous), mpz_init(t);
+  }
+  ~Workspace() {
+    for (auto& row : m) for (auto& x : row) mpz_clear(x);
+    mpz_clear(previous), mpz_clear(t);
+  }
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
+};
+
 // The exact sign: each double is an integer times a power of two, so scaling column k by 2^-e_k
 // (e_k its least exponent; positive, so the sign stays) makes every entry an integer, and Bareiss's
 // fraction-free elimination divides exactly.
 int exact_sign(const double* const* columns, int d) {
-  mpz_t m[8][8];
+  thread_local Workspace work;
+  auto& m = work.m;
   for (int c = 0; c < d; ++c) {
     int least = 0;
     bool any = false;
@@ -116,8 +134,10 @@ int exact_sign(const double* const* columns, int d) {
       any = true;
     }
     for (int r = 0; r < d; ++r) {
-      mpz_init(m[r][c]);
-      if (columns[c][r] == 0.0) continue;
+      if (columns[c][r] == 0.0) {
+        mpz_set_ui(m[r][c], 0);
+        continue;
+      }
       int e = 0;
       const double mantissa = std::ldexp(std::frexp(columns[c][r], &e), 53);  // an integer < 2^53
       mpz_set_d(m[r][c], mantissa);
@@ -125,9 +145,9 @@ int exact_sign(const double* const* columns, int d) {
     }
   }
   int sign = 1;
-  mpz_t previous, t;
-  mpz_init_set_ui(previous, 1);
-  mpz_init(t);
+  auto& previous = work.previous;
+  auto& t = work.t;
+  mpz_set_ui(previous, 1);
   for (int k = 0; k < d && sign != 0; ++k) {
     int pivot = k;
     while (pivot < d && mpz_sgn(m[pivot][k]) == 0) ++pivot;
@@ -149,10 +169,6 @@ int exact_sign(const double* const* columns, int d) {
     mpz_set(previous, m[k][k]);
   }
   if (sign != 0) sign *= mpz_sgn(m[d - 1][d - 1]);
-  mpz_clears(previous, t, nullptr);
-  for (int r = 0; r < d; ++r) {
-    for (int c = 0; c < d; ++c) mpz_clear(m[r][c]);
-  }
   return sign;
 }
 
