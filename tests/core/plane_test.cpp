@@ -5,7 +5,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 
@@ -102,6 +104,74 @@ TEST(PlaneThrough, ThinnestHeightOfASliverDoesNotDependOnTheOrder) {
     largest_qr = std::max(largest_qr, plane.qr_height);
   } while (std::next_permutation(order.begin(), order.end()));
   EXPECT_GT(largest_qr, 1e-9) << "the premise: min |R_kk| depends on the order";
+}
+
+// RidgeSweep (refit_nearest()'s subsets of a cloud) against plane_through on the same vertices:
+// one ridge of D - 1 points and many apexes, random and nearly flat (apexes 1e-12 off the ridge's
+// span, a ridge with two points 1e-13 apart), every normal the same bits and every plane that
+// plane_through calls flat (qr_height 0: an apex on a vertex) refused.
+template <int D>
+void expect_sweep_is_plane_through(unsigned seed) {
+  std::printf("seed %u (d = %d)\n", seed, D);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  int compared = 0, refused = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::array<Vector<D>, D> ridge{};
+    for (auto& p : ridge) {
+      for (double& x : p) x = normal(rng);
+    }
+    if (trial % 4 == 3 && D > 2) {
+      for (int r = 0; r < D; ++r) ridge[1][static_cast<std::size_t>(r)] = ridge[0][static_cast<std::size_t>(r)] + 1e-13 * normal(rng);
+    }
+    std::array<const double*, D> corners{};
+    for (int i = 0; i + 1 < D; ++i) corners[static_cast<std::size_t>(i)] = ridge[static_cast<std::size_t>(i)].data();
+    Vector<D> interior{};
+    for (double& x : interior) x = normal(rng);
+    RidgeSweep<D> sweep;
+    sweep.fix(corners);
+    for (int a = 0; a < 30; ++a) {
+      Vector<D> apex{};
+      if (a == 0) {
+        apex = ridge[0];  // an apex on a vertex: flat
+      } else {
+        for (double& x : apex) x = normal(rng);
+        if (a % 3 == 0) {  // 1e-12 off an affine combination of the ridge
+          apex = ridge[0];
+          for (int i = 1; i + 1 < D; ++i) {
+            const double w = normal(rng);
+            for (int r = 0; r < D; ++r) apex[static_cast<std::size_t>(r)] += w * (ridge[static_cast<std::size_t>(i)][static_cast<std::size_t>(r)] - ridge[0][static_cast<std::size_t>(r)]);
+          }
+          for (double& x : apex) x += 1e-12 * normal(rng);
+        }
+      }
+      corners[D - 1] = apex.data();
+      const Plane<D> plane = plane_through<D>(corners, interior.data());
+      Vector<D> swept{};
+      const bool ok = sweep.normal(corners, interior.data(), swept);
+      ASSERT_EQ(ok, plane.qr_height > 0.0) << trial << " " << a;
+      if (!ok) {
+        ++refused;
+        continue;
+      }
+      for (int r = 0; r < D; ++r) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(swept[static_cast<std::size_t>(r)]),
+                  std::bit_cast<std::uint64_t>(plane.normal[static_cast<std::size_t>(r)]))
+            << trial << " " << a << " " << r;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GE(refused, 40);  // each trial's apex on a vertex
+}
+
+TEST(PlaneThrough, RidgeSweepIsPlaneThroughBitForBit) {
+  expect_sweep_is_plane_through<2>(21);
+  expect_sweep_is_plane_through<3>(22);
+  expect_sweep_is_plane_through<4>(23);
+  expect_sweep_is_plane_through<6>(24);
+  expect_sweep_is_plane_through<8>(25);
 }
 
 }  // namespace

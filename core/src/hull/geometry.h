@@ -101,6 +101,44 @@ void orient_plane(const std::array<const double*, D>& vertices, const double* in
   plane.offset = offset;
 }
 
+// Householder step k of plane_through's QR (column-major, rows k..D-1): column k becomes its
+// reflector v = x - alpha e_k, beta = 2 / |v|^2 (0 for v = 0); returns |x|, and alpha in `alpha`.
+template <int D>
+inline double make_reflector(double* column, int k, double& beta, double& alpha) {
+  double norm2 = 0.0;
+  #pragma GCC unroll 8
+  for (int r = k; r < D; ++r) norm2 += column[r] * column[r];
+  const double norm = std::sqrt(norm2);
+  alpha = column[k] >= 0.0 ? -norm : norm;
+  column[k] -= alpha;
+  double v2 = 0.0;
+  #pragma GCC unroll 8
+  for (int r = k; r < D; ++r) v2 += column[r] * column[r];
+  beta = v2 > 0.0 ? 2.0 / v2 : 0.0;
+  return norm;
+}
+
+// x <- H_k x for the reflector in column k (rows k..D-1).
+template <int D>
+inline void reflect(const double* reflector, double beta, int k, double* x) {
+  double s = 0.0;
+  #pragma GCC unroll 8
+  for (int r = k; r < D; ++r) s += reflector[r] * x[r];
+  s *= beta;
+  #pragma GCC unroll 8
+  for (int r = k; r < D; ++r) x[r] -= s * reflector[r];
+}
+
+// The last column of Q, H_0 H_1 ... H_{D-2} e_{D-1}: the unit normal to the edges.
+template <int D>
+inline Vector<D> last_column_of_q(const double (&reflectors)[D - 1][D], const double (&beta)[D - 1]) {
+  Vector<D> x{};
+  x[D - 1] = 1.0;
+  #pragma GCC unroll 8
+  for (int k = D - 2; k >= 0; --k) reflect<D>(reflectors[k], beta[k], k, x.data());
+  return x;
+}
+
 /// The hyperplane through vertices[0..D-1] (the apex last), from a Householder QR of the d x (d-1)
 /// edge matrix [v_1 - v_0, ..., v_{d-1} - v_0]. The last column of Q is the unit normal, exactly
 /// orthogonal to the edges up to rounding whatever the conditioning (a Gaussian solve is not), and
@@ -128,47 +166,62 @@ Plane<D> plane_through(const std::array<const double*, D>& vertices, const doubl
   plane.max_edge = std::sqrt(plane.max_edge);  // it held the squared length until here
   #pragma GCC unroll 8
   for (int k = 0; k < kColumns; ++k) {
-    double norm2 = 0.0;
+    const double norm = make_reflector<D>(columns[k], k, beta[k], diagonal[k]);
     #pragma GCC unroll 8
-    for (int r = k; r < D; ++r) norm2 += columns[k][r] * columns[k][r];
-    const double norm = std::sqrt(norm2);
-    const double alpha = columns[k][k] >= 0.0 ? -norm : norm;
-    // Householder vector v = x - alpha e_k, stored in place of column k (rows k..D-1).
-    columns[k][k] -= alpha;
-    double v2 = 0.0;
-    #pragma GCC unroll 8
-    for (int r = k; r < D; ++r) v2 += columns[k][r] * columns[k][r];
-    beta[k] = v2 > 0.0 ? 2.0 / v2 : 0.0;
-    #pragma GCC unroll 8
-    for (int c = k + 1; c < kColumns; ++c) {
-      double s = 0.0;
-      #pragma GCC unroll 8
-      for (int r = k; r < D; ++r) s += columns[k][r] * columns[c][r];
-      s *= beta[k];
-      #pragma GCC unroll 8
-      for (int r = k; r < D; ++r) columns[c][r] -= s * columns[k][r];
-    }
-    diagonal[k] = alpha;
+    for (int c = k + 1; c < kColumns; ++c) reflect<D>(columns[k], beta[k], k, columns[c]);
     plane.qr_height = k == 0 || norm < plane.qr_height ? norm : plane.qr_height;
     plane.height_floor = (k == 0 ? 0.5 : plane.height_floor / (2.0 * plane.max_edge)) * norm;
     if (k == kColumns - 1) plane.apex_height = norm;
   }
   if (thinnest) plane.min_height = thinnest_height<kColumns>(columns, diagonal);
-  // normal = H_0 H_1 ... H_{d-2} e_{d-1}
-  Vector<D> x{};
-  x[D - 1] = 1.0;
-  #pragma GCC unroll 8
-  for (int k = kColumns - 1; k >= 0; --k) {
-    double s = 0.0;
-    #pragma GCC unroll 8
-    for (int r = k; r < D; ++r) s += columns[k][r] * x[r];
-    s *= beta[k];
-    #pragma GCC unroll 8
-    for (int r = k; r < D; ++r) x[r] -= s * columns[k][r];
-  }
-  orient_plane<D>(vertices, interior, x, plane);
+  orient_plane<D>(vertices, interior, last_column_of_q<D>(columns, beta), plane);
   return plane;
 }
+
+/// plane_through()'s unit normals for many apexes over one ridge vertices[0..D-2]: the ridge's
+/// D - 2 reflectors are made once (fix()), and each apex's last column is reflected by them and
+/// then by its own. A reflector acts on a column the same way whenever it is applied, so each
+/// normal is plane_through's bit for bit (PlaneThrough.RidgeSweepIsPlaneThroughBitForBit).
+template <int D>
+class RidgeSweep {
+ public:
+  void fix(const std::array<const double*, D>& vertices) {
+    flat_ = false;
+    #pragma GCC unroll 8
+    for (int c = 0; c + 2 < D; ++c) {
+      #pragma GCC unroll 8
+      for (int r = 0; r < D; ++r) columns_[c][r] = vertices[c + 1][r] - vertices[0][r];
+    }
+    #pragma GCC unroll 8
+    for (int k = 0; k + 2 < D; ++k) {
+      double alpha = 0.0;
+      flat_ = !(make_reflector<D>(columns_[k], k, beta_[k], alpha) > 0.0) || flat_;
+      #pragma GCC unroll 8
+      for (int c = k + 1; c + 2 < D; ++c) reflect<D>(columns_[k], beta_[k], k, columns_[c]);
+    }
+  }
+  /// plane_through(vertices, interior)'s oriented unit normal, vertices[0..D-2] being the ridge
+  /// fix() was given; false where that plane's qr_height is 0.
+  bool normal(const std::array<const double*, D>& vertices, const double* interior, Vector<D>& out) {
+    if (flat_) return false;
+    double* last = columns_[D - 2];
+    #pragma GCC unroll 8
+    for (int r = 0; r < D; ++r) last[r] = vertices[D - 1][r] - vertices[0][r];
+    #pragma GCC unroll 8
+    for (int k = 0; k + 2 < D; ++k) reflect<D>(columns_[k], beta_[k], k, last);
+    double alpha = 0.0;
+    if (!(make_reflector<D>(last, D - 2, beta_[D - 2], alpha) > 0.0)) return false;
+    Plane<D> plane;
+    orient_plane<D>(vertices, interior, last_column_of_q<D>(columns_, beta_), plane);
+    out = plane.normal;
+    return true;
+  }
+
+ private:
+  double columns_[D - 1][D]{};
+  double beta_[D - 1]{};
+  bool flat_{false};
+};
 
 /// Solves the M x M system a x = b in place (b becomes x) by Gaussian elimination with partial
 /// pivoting. @return false when a pivot vanishes.

@@ -77,16 +77,22 @@ bool Engine<D>::refit_nearest(std::int32_t nearest, double nearest_reach, Engine
   double subsets = 1.0;
   for (int i = 0; i < D; ++i) subsets = subsets * static_cast<double>(cloud.size() - static_cast<std::size_t>(i)) / (i + 1);
   if (subsets * static_cast<double>(n_) <= kRefitBudget) {
+    // The subsets in lexicographic order: the first D - 1 points change once every few subsets, so
+    // their reflectors are made once for all the last points after them (RidgeSweep).
     std::array<std::size_t, D> pick{};
     for (int i = 0; i < D; ++i) pick[static_cast<std::size_t>(i)] = static_cast<std::size_t>(i);
+    RidgeSweep<D> sweep;
+    bool fixed = false;
     for (;;) {
       std::array<const double*, D> corners{};
       for (int i = 0; i < D; ++i) corners[static_cast<std::size_t>(i)] = point(cloud[pick[static_cast<std::size_t>(i)]]);
-      const Plane<D> plane = plane_through<D>(corners, interior_.data());
-      if (plane.qr_height > 0.0) candidates.push_back(Eigen::Map<const Column>(plane.normal.data()));
+      if (!fixed) sweep.fix(corners), fixed = true;
+      Vector<D> normal{};
+      if (sweep.normal(corners, interior_.data(), normal)) candidates.push_back(Eigen::Map<const Column>(normal.data()));
       int i = D - 1;
       while (i >= 0 && pick[static_cast<std::size_t>(i)] == cloud.size() - D + static_cast<std::size_t>(i)) --i;
       if (i < 0) break;
+      fixed = fixed && i == D - 1;
       ++pick[static_cast<std::size_t>(i)];
       for (int j = i + 1; j < D; ++j) pick[static_cast<std::size_t>(j)] = pick[static_cast<std::size_t>(j - 1)] + 1;
     }
