@@ -42,13 +42,13 @@ inline TwoDouble split(double a) {
 }
 
 /// Dekker's TwoProduct: a * b = p + e exactly (barring underflow), without an fma, which is a
-/// library call unless the build targets FMA hardware.
-inline TwoDouble two_product(double a, double b) {
+/// library call unless the build targets FMA hardware. x and y are split(a) and split(b), made
+/// once by a caller that multiplies each factor many times.
+inline TwoDouble two_product(double a, double b, TwoDouble x, TwoDouble y) {
   const double p = a * b;
-  const TwoDouble x = split(a);
-  const TwoDouble y = split(b);
   return {p, x.lo * y.lo - (((p - x.hi * y.hi) - x.lo * y.hi) - x.hi * y.lo)};
 }
+inline TwoDouble two_product(double a, double b) { return two_product(a, b, split(a), split(b)); }
 
 /// Dot2's accumulator: the sum of exact products kept as hi + lo, with the sum of |terms| for its
 /// error bound u |result| + gamma_{2m}^2 sum |terms| (m terms), plus an underflow allowance.
@@ -57,8 +57,10 @@ struct Dot2 {
   double lo{0.0};
   double magnitude{0.0};
   int terms{0};
-  void add_product(double a, double b) {
-    const auto [p, e] = two_product(a, b);
+  void add_product(double a, double b) { add_product(a, b, split(a), split(b)); }
+  /// The same with the factors' splits given.
+  void add_product(double a, double b, TwoDouble a_split, TwoDouble b_split) {
+    const auto [p, e] = two_product(a, b, a_split, b_split);
     const TwoDouble t = two_sum(hi, p);
     hi = t.hi;
     lo += t.lo + e;
@@ -82,14 +84,19 @@ bool refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   constexpr int kColumns = D - 1;
   using detail::kU;
   // The edges, exactly: e = eh + el.
+  // Each factor of the residuals' exact products is split once (detail::split), not per product.
   double eh[kColumns][D];
   double el[kColumns][D];
+  detail::TwoDouble eh_split[kColumns][D];
+  detail::TwoDouble el_split[kColumns][D];
   double edge_norm2 = 0.0;
   for (int c = 0; c < kColumns; ++c) {
     for (int r = 0; r < D; ++r) {
       const detail::TwoDouble t = detail::two_sum(vertices[c + 1][r], -vertices[0][r]);
       eh[c][r] = t.hi;
       el[c][r] = t.lo;
+      eh_split[c][r] = detail::split(t.hi);
+      el_split[c][r] = detail::split(t.lo);
       edge_norm2 += t.hi * t.hi;
     }
   }
@@ -152,14 +159,16 @@ bool refine_thin_plane(const std::array<const double*, D>& vertices, const doubl
   bool corrected = false;
   const auto residuals = [&]() {
     double bound2 = 0.0;
+    detail::TwoDouble nh_split[D], nl_split[D];
+    for (int r = 0; r < D; ++r) nh_split[r] = detail::split(nh[r]), nl_split[r] = detail::split(nl[r]);
     for (int c = 0; c < kColumns; ++c) {
       detail::Dot2 sum;
       for (int r = 0; r < D; ++r) {
-        sum.add_product(nh[r], eh[c][r]);
-        sum.add_product(nh[r], el[c][r]);
+        sum.add_product(nh[r], eh[c][r], nh_split[r], eh_split[c][r]);
+        sum.add_product(nh[r], el[c][r], nh_split[r], el_split[c][r]);
         if (corrected) {  // nl is 0 before the first step
-          sum.add_product(nl[r], eh[c][r]);
-          sum.add_product(nl[r], el[c][r]);
+          sum.add_product(nl[r], eh[c][r], nl_split[r], eh_split[c][r]);
+          sum.add_product(nl[r], el[c][r], nl_split[r], el_split[c][r]);
         }
       }
       residual[c] = sum.value();
