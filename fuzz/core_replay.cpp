@@ -1,5 +1,6 @@
-// fuzz_core_replay PATH...: decodes each quality_diff or lemmas corpus file (codec.h) and runs the
-// four core algorithms on it, nothing else: no oracle, no checks. One line a run: the file, the
+// fuzz_core_replay [--grasp] PATH...: decodes each quality_diff or lemmas corpus file (codec.h; with
+// --grasp, each grasp_diff file into its wrenches) and runs the four core algorithms on it, nothing
+// else: no oracle, no checks. One line a run: the file, the
 // algorithm, the status, certified, and the quality and bracket as hexadecimal doubles, so two
 // builds' lines compare bit for bit. `ci/profile --corpus-ab` counts its instructions inside
 // pqh::quality() under callgrind, which cannot run the exact oracle (CGAL sets the rounding mode).
@@ -17,7 +18,8 @@
 
 int main(int argc, char** argv) {
   std::vector<std::filesystem::path> files;
-  for (int i = 1; i < argc; ++i) {
+  const bool grasp = argc > 1 && std::string_view(argv[1]) == "--grasp";
+  for (int i = grasp ? 2 : 1; i < argc; ++i) {
     const std::filesystem::path path(argv[i]);
     if (std::filesystem::is_directory(path)) {
       for (const auto& entry : std::filesystem::recursive_directory_iterator(path)) {
@@ -31,14 +33,22 @@ int main(int argc, char** argv) {
     }
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: fuzz_core_replay FILE_OR_FOLDER...\n");
+    std::fprintf(stderr, "usage: fuzz_core_replay [--grasp] FILE_OR_FOLDER...\n");
     return 2;
   }
   std::sort(files.begin(), files.end());
   for (const auto& file : files) {
     std::ifstream stream(file, std::ios::binary);
     const std::vector<char> bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-    const pqh::Points points = pqh::fuzz::decode_points(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+    pqh::Points points;
+    if (grasp) {
+      const pqh::fuzz::GraspInput input = pqh::fuzz::decode_grasp(data, bytes.size());
+      if (!input.usable || !input.wrenches.outcome.is_ok()) continue;
+      points = input.wrenches.wrenches;
+    } else {
+      points = pqh::fuzz::decode_points(data, bytes.size());
+    }
     if (points.cols() == 0) continue;
     for (const pqh::Algorithm algorithm : pqh::fuzz::fuzzed_algorithms()) {
       const pqh::Result r = pqh::quality(points, algorithm);
