@@ -75,6 +75,10 @@ void check_own_bracket(const Points& points, const char* target, const Result& r
 
 }  // namespace
 
+double decision_band(const Points& points) {
+  return std::max(Options{}.decision_band_factor * points.cwiseAbs().maxCoeff(), std::numeric_limits<double>::denorm_min());
+}
+
 std::uint64_t input_hash(const std::uint8_t* data, std::size_t size) {
   std::uint64_t hash = 14695981039346656037ull;
   for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
@@ -124,7 +128,7 @@ void check_against_oracle(const Points& points, const char* target, const Checks
   }
   const double s = points.cwiseAbs().maxCoeff();
   const double tolerance = 1e-9 * s;
-  const double band = std::max(Options{}.decision_band_factor * s, std::numeric_limits<double>::denorm_min());
+  const double band = decision_band(points);
   const Result* first = nullptr;
   std::vector<Result> results;
   results.reserve(fuzzed_algorithms().size());

@@ -57,6 +57,11 @@ inline constexpr Eigen::Index kAlwaysExactPoints = 8;
 /// rule or with a bracket that excludes the exact quality (compare()).
 void check_against_oracle(const Points& points, const char* target, const Checks& checks = {});
 
+/// The decision band as the core applies it (quality.cpp): 1e-9 s, and at least one spacing of
+/// the doubles (denorm_min), since below s = 2^-1044 the product underflows while every answer
+/// and bracket end stays a double.
+double decision_band(const Points& points);
+
 /// Whether |Q| exceeds the largest double, proved by the exact oracle: then no double holds the
 /// answer, and numerical_failure is the status DESIGN.md asks for.
 bool quality_overflows(const Points& points);

@@ -143,7 +143,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     exact = oracle::exact_quality(points);
     if (exact.status != Status::ok && exact.status != Status::not_full_dimensional) return 0;
   }
-  const double tolerance = 1e-9 * points.cwiseAbs().maxCoeff();
+  const double tolerance = fuzz::decision_band(points);  // one spacing at least, as the core's band
   // pqh-fast runs the same engine when Wolfe cannot rule the origin outside.
   for (Algorithm algorithm : {Algorithm::pqh, Algorithm::pqh_heap, Algorithm::pqh_fast}) {
     LemmaWatcher watcher(points);

@@ -276,6 +276,29 @@ TEST(Regression, DecisionsWithinTheBandMayDiffer) {
   EXPECT_LT(force_closure, 4) << "the premise: some algorithm answers 0 within the band";
 }
 
+// One 2-D point at (4.0e-318, 0): Q = -4.0e-318, certified within one subnormal spacing. The
+// lemmas target asks "is Q above q?" at q one spacing below the answer (its move of -1e-6 s
+// rounds to one spacing), inside the proved bracket, so the query rightly stays undecided. The
+// target called that a finding because its band, 1e-9 s, underflowed to 0; the core's band is at
+// least one spacing, and the fuzz targets now take theirs from fuzz::decision_band().
+TEST(Regression, ThresholdUndecidedWithinOneSubnormalSpacing) {
+  const Points points = decoded("corpus/lemmas/regression-threshold-undecided-within-one-subnormal-spacing.bin");
+  const double s = points.cwiseAbs().maxCoeff();
+  ASSERT_EQ(1e-9 * s, 0.0) << "the premise: 1e-9 s underflows";
+  const double band = fuzz::decision_band(points);
+  EXPECT_EQ(band, std::numeric_limits<double>::denorm_min());
+  const Result result = quality(points, Algorithm::pqh_fast);
+  ASSERT_TRUE(result.certified);
+  EXPECT_LE(result.error_bound, band);
+  Options asked;
+  asked.threshold = result.quality - 1e-6 * s;
+  ASSERT_EQ(result.quality - asked.threshold, std::numeric_limits<double>::denorm_min()) << "the premise: q one spacing below";
+  const Result query = quality(points, Algorithm::pqh_fast, asked);
+  EXPECT_FALSE(query.above.has_value()) << "q lies inside the proved bracket";
+  EXPECT_LE(query.lower_bound, asked.threshold);
+  EXPECT_LE(std::abs(query.quality - asked.threshold), band);
+}
+
 // 14 thin 4-D points near (-1.6e308, 1.5e308, -1.7e308, 4.7e307), the origin outside: the exact
 // distance exceeds the largest double, so no double can be the answer. Every algorithm says so
 // with numerical_failure and a message that gives s in 17 digits, and the fuzz targets accept that
