@@ -119,7 +119,9 @@ bool exact_unit_normal(const double* const* vertices, int d, double* normal, dou
     }
     if (row != k) {
       for (int p = 0; p < d; ++p) mpz_swap(u[row][p], u[k][p]);
+#if !PQH_MUTANT_exact_plane_swap_sign  // mutant: a row swap leaves the cross product's sign as it was
       sign = -sign;
+#endif
     }
     for (int r = k + 1; r + 1 < d; ++r) {
       for (int p = k + 1; p < d; ++p) {
