@@ -101,5 +101,5 @@ endif()
 # Runs the four core algorithms alone over decoded corpus files, for `ci/profile --corpus-ab`.
 if(NOT PQH_LIBFUZZER)
   add_executable(fuzz_core_replay core_replay.cpp)
-  target_link_libraries(fuzz_core_replay PRIVATE pqh_fuzz_support pqh_warnings)
+  target_link_libraries(fuzz_core_replay PRIVATE pqh_fuzz_support pqh_fuzz_replay pqh_warnings)
 endif()

@@ -147,10 +147,9 @@ bool exact_unit_normal(const double* const* vertices, int d, double* normal, dou
     }
     if (perm[d - 1] % 2 == 1) sign = -sign;
     for (int p = 0; p < d; ++p) {
-      if (sign < 0) mpz_neg(y[p], y[p]);
       const int i = perm[p];
       if (mpz_sgn(y[p]) == 0) continue;
-      mantissa[i] = mpz_get_d_2exp(&exponent[i], y[p]);
+      mantissa[i] = sign * mpz_get_d_2exp(&exponent[i], y[p]);  // truncation is odd: -y gives -m
       exponent[i] += scale - least[i];  // component i's minor omits coordinate i
       largest = nonzero ? std::max(largest, exponent[i]) : exponent[i];
       nonzero = true;
